@@ -45,7 +45,7 @@ configure_file(src/core/version.cpp.in ${CMAKE_BINARY_DIR}/generated/version.cpp
 pbr_module(core   DEPS Threads::Threads EXTRA_SOURCES ${CMAKE_BINARY_DIR}/generated/version.cpp)
 pbr_module(image  DEPS pbr_core OpenImageIO::OpenImageIO)
 pbr_module(compare DEPS pbr_image nlohmann_json::nlohmann_json)
-pbr_module(assets DEPS pbr_image TinyGLTF::TinyGLTF glm::glm)
+pbr_module(assets DEPS pbr_image TinyGLTF::TinyGLTF glm::glm nlohmann_json::nlohmann_json)
 pbr_module(scene  DEPS pbr_assets nlohmann_json::nlohmann_json)
 pbr_module(environment DEPS pbr_scene pbr_image)
 pbr_module(gpu    DEPS pbr_core Vulkan::Vulkan)

@@ -10,6 +10,7 @@
 #include "assets/gltf_image.h"
 #include "assets/gltf_material.h"
 #include "assets/gltf_mesh.h"
+#include "assets/gltf_requirements.h"
 #include "assets/gltf_scene.h"
 
 namespace pbr {
@@ -39,22 +40,30 @@ std::string trimmed(std::string s) {
     return s;
 }
 
-void checkExtensions(const tinygltf::Model& doc, const std::string& file, std::vector<std::string>& warnings) {
-    std::vector<std::string> missing, ignored;
-    for (const std::string& ext : doc.extensionsRequired)
+std::string joined(const std::vector<std::string>& names) {
+    std::string s;
+    for (const std::string& n : names) s += (s.empty() ? "" : ", ") + n;
+    return s;
+}
+
+// A required extension pbrender lacks is bad input (exit 2) that names the extension.
+void rejectUnsupportedRequired(const std::vector<std::string>& required, const std::string& file) {
+    std::vector<std::string> missing;
+    for (const std::string& ext : required)
         if (!supported(ext)) missing.push_back(ext);
-    for (const std::string& ext : doc.extensionsUsed)
-        if (!supported(ext) && std::find(ignored.begin(), ignored.end(), ext) == ignored.end() &&
-            std::find(missing.begin(), missing.end(), ext) == missing.end())
-            ignored.push_back(ext);
-    auto joined = [](const std::vector<std::string>& names) {
-        std::string s;
-        for (const std::string& n : names) s += (s.empty() ? "" : ", ") + n;
-        return s;
-    };
     if (!missing.empty())
         throw InputError(file, "requires unsupported extension" + std::string(missing.size() > 1 ? "s " : " ") +
                                    joined(missing) + " (extensionsRequired)");
+}
+
+void checkExtensions(const tinygltf::Model& doc, const std::string& file, std::vector<std::string>& warnings) {
+    rejectUnsupportedRequired(doc.extensionsRequired, file);
+    std::vector<std::string> ignored;
+    for (const std::string& ext : doc.extensionsUsed)
+        if (!supported(ext) && std::find(ignored.begin(), ignored.end(), ext) == ignored.end() &&
+            std::find(doc.extensionsRequired.begin(), doc.extensionsRequired.end(), ext) ==
+                doc.extensionsRequired.end())
+            ignored.push_back(ext);
     if (!ignored.empty())
         warnings.push_back(file + ": ignoring unsupported extension" + (ignored.size() > 1 ? "s " : " ") +
                            joined(ignored));
@@ -82,7 +91,12 @@ Model loadGltf(const std::filesystem::path& path) {
     std::string err, warn;
     const bool ok = isBinaryGltf(path) ? loader.LoadBinaryFromFile(&doc, &err, &warn, file)
                                        : loader.LoadASCIIFromFile(&doc, &err, &warn, file);
-    if (!ok) throw InputError(file, trimmed(err.empty() ? "cannot parse glTF" : err));
+    if (!ok) {
+        // tinygltf rejects some extensions' data (Draco primitives have indices without a
+        // bufferView) before we see extensionsRequired; name the extension, not the symptom.
+        rejectUnsupportedRequired(gltf::declaredRequiredExtensions(path), file);
+        throw InputError(file, trimmed(err.empty() ? "cannot parse glTF" : err));
+    }
 
     Model model;
     model.source = path;

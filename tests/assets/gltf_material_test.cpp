@@ -163,6 +163,37 @@ TEST(GltfMaterial, RequiredUnsupportedExtensionIsAnError) {
     EXPECT_NO_THROW(loadGltf(ok));
 }
 
+// A Draco primitive's indices accessor has no bufferView, which tinygltf rejects while parsing;
+// the error must still name the extension (in .gltf and in a GLB's JSON chunk), not the symptom.
+TEST(GltfMaterial, RequiredExtensionIsNamedWhenTinygltfRejectsItsData) {
+    test::GltfBuilder b;
+    const int pos = b.floats(std::vector<glm::vec3>{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}});
+    const int indices = b.accessor(-1, test::kUShort, 3, "SCALAR");
+    const std::string members =
+        test::singlePrimitive("\"attributes\":{\"POSITION\":" + std::to_string(pos) + "},\"indices\":" +
+                                  std::to_string(indices),
+                              "\"extensionsUsed\":[\"KHR_draco_mesh_compression\"],"
+                              "\"extensionsRequired\":[\"KHR_draco_mesh_compression\"]");
+    const auto gltf = b.write(test::testDir(), "draco.gltf", members);
+    EXPECT_THAT(loadError(gltf), HasSubstr("draco.gltf: requires unsupported extension KHR_draco_mesh_compression"));
+
+    std::string json = b.json(members);
+    while (json.size() % 4) json += ' ';
+    std::string glb = "glTF";
+    auto u32 = [&glb](uint32_t v) { glb.append(reinterpret_cast<const char*>(&v), 4); };
+    u32(2);
+    u32(uint32_t(12 + 8 + json.size()));
+    u32(uint32_t(json.size()));
+    glb += "JSON" + json;
+    const auto glbPath = test::writeFile(test::testDir(), "draco.glb", glb);
+    EXPECT_THAT(loadError(glbPath), HasSubstr("draco.glb: requires unsupported extension KHR_draco_mesh_compression"));
+
+    // Without the extension the same document is a plain parse error.
+    const auto plain = b.write(test::testDir(), "plain.gltf", test::singlePrimitive(
+        "\"attributes\":{\"POSITION\":" + std::to_string(pos) + "},\"indices\":" + std::to_string(indices)));
+    EXPECT_THAT(loadError(plain), HasSubstr("invalid bufferView"));
+}
+
 TEST(GltfMaterial, UsedUnsupportedExtensionsGiveOneWarning) {
     const Model m = loadGltf(texturedTriangle(
         "used.gltf", "",

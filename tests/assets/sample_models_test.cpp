@@ -6,6 +6,8 @@
 
 #include "asset_root.h"
 #include "assets/gltf_loader.h"
+#include "core/error.h"
+#include "unsupported_extensions.h"
 
 namespace pbr {
 namespace {
@@ -21,14 +23,28 @@ std::filesystem::path modelsRoot() { return test::assetRoot() / "models"; }
 
 Model load(const std::string& relative) { return loadGltf(modelsRoot() / relative); }
 
+std::string loadErrorOf(const std::filesystem::path& path) {
+    try {
+        loadGltf(path);
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "(loaded without an InputError)";
+}
+
 TEST(SampleModels, EveryModelLoads) {
     REQUIRE_ASSETS();
-    size_t files = 0;
+    size_t files = 0, rejected = 0;
     for (const auto& entry : std::filesystem::recursive_directory_iterator(modelsRoot())) {
         const auto ext = entry.path().extension();
         if (ext != ".gltf" && ext != ".glb") continue;
         ++files;
         SCOPED_TRACE(entry.path().string());
+        if (const std::string needs = test::notYetSupportedRequirement(entry.path()); !needs.empty()) {
+            EXPECT_THAT(loadErrorOf(entry.path()), HasSubstr("requires unsupported extension " + needs));
+            ++rejected;
+            continue;
+        }
         Model m;
         ASSERT_NO_THROW(m = loadGltf(entry.path()));
         EXPECT_FALSE(m.instances.empty());
@@ -45,6 +61,7 @@ TEST(SampleModels, EveryModelLoads) {
         for (const ImageData& img : m.images) EXPECT_EQ(img.rgba.size(), size_t(img.width) * img.height * 4);
     }
     EXPECT_GE(files, 20u);
+    RecordProperty("rejected_for_unsupported_extensions", int(rejected));
 }
 
 TEST(SampleModels, DamagedHelmet) {

@@ -1,6 +1,7 @@
 // Every glTF/GLB under <asset root>/models loads and renders under validation: one test case per
 // file, so ctest -j parallelises them. A render must be finite, cover more than 1% of the image
 // (transparent background) and not be one flat colour.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cctype>
@@ -10,6 +11,8 @@
 #include <set>
 
 #include "assets/asset_root.h"
+#include "assets/unsupported_extensions.h"
+#include "core/error.h"
 #include "render_test_util.h"
 
 namespace {
@@ -51,6 +54,18 @@ TEST_P(SharedModel, RendersFiniteCoveredAndNotFlat) {
     if (c.path.empty())
         GTEST_SKIP() << "shared test assets not found (set PBRENDER_ASSET_ROOT to a folder with models/; "
                         "compiled-in default: " PBR_TEST_ASSET_ROOT ")";
+    if (const std::string ext = pbr::test::notYetSupportedRequirement(c.path); !ext.empty()) {
+        // Not supported yet: the expected outcome is a clean input error naming the extension.
+        pbr::Scene scene;
+        scene.models.push_back(pbr::test::gltfModel(c.path));
+        try {
+            pbr::test::render(scene);
+            ADD_FAILURE() << c.path << " requires " << ext << " but rendered";
+        } catch (const pbr::InputError& e) {
+            EXPECT_THAT(e.what(), ::testing::HasSubstr("requires unsupported extension " + ext));
+        }
+        return;
+    }
     pbr::Scene scene;  // automatic camera, studio environment
     scene.models.push_back(pbr::test::gltfModel(c.path));
     scene.lights.push_back(pbr::test::pointLight({4.0f, 6.0f, 10.0f}, 1.5f, 12.0f));
