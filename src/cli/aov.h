@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "image/image.h"
-#include "render/loaded_scene.h"
+#include "scene/camera.h"
 #include "scene/scene.h"
 
 namespace pbr::cli {

@@ -15,6 +15,7 @@
 #include "core/version.h"
 #include "environment/ibl_cache.h"
 #include "render/renderer.h"
+#include "scene/camera.h"
 #include "scene/scene_json.h"
 
 namespace pbr::cli {

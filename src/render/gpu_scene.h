@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "gpu/resources.h"
-#include "render/loaded_scene.h"
+#include "scene/loaded_scene.h"
 #include "render/pipelines.h"
 
 namespace pbr {

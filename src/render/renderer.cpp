@@ -13,6 +13,7 @@
 #include "render/frame_targets.h"
 #include "render/gpu_scene.h"
 #include "render/pipelines.h"
+#include "scene/camera.h"
 #include "shared/gpu_types.h"
 
 namespace pbr {

@@ -10,8 +10,8 @@
 
 #include "gpu/device_info.h"
 #include "image/image.h"
-#include "render/loaded_scene.h"
-#include "render/render_stats.h"
+#include "scene/loaded_scene.h"
+#include "core/render_stats.h"
 #include "scene/scene.h"
 
 namespace pbr {

@@ -17,6 +17,7 @@
 
 #include "assets/gltf_builder.h"
 #include "render/renderer.h"
+#include "scene/camera.h"
 
 namespace pbr::test {
 

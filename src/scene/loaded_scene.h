@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "assets/model.h"
-#include "render/render_stats.h"
+#include "core/render_stats.h"
 #include "scene/scene.h"
 
 namespace pbr {
@@ -14,14 +14,6 @@ struct PlacedModel {
     Model model;
     glm::mat4 transform{1.0f};  // scene transform applied on top of the glTF node hierarchy
     bool visible = true;        // invisible models draw nothing but keep their lights and cameras
-};
-
-// Camera matrices for a frame (Vulkan clip space: y down, depth 0..1).
-struct CameraMatrices {
-    glm::mat4 view{1.0f};
-    glm::mat4 projection{1.0f};
-    glm::vec3 position{0.0f};
-    float nearPlane = 0.1f, farPlane = 100.0f;
 };
 
 struct LoadedScene {
@@ -46,9 +38,5 @@ LoadedScene loadScene(const Scene& scene, RenderStats& stats);
 
 // World-space bounds of the visible models; false if there is no geometry.
 bool sceneBounds(const LoadedScene& scene, glm::vec3& lo, glm::vec3& hi);
-
-// The camera for `scene` at `aspect` (width / height): explicit look-at, a glTF camera, or the
-// automatic framing described in docs/scene-format.md.
-CameraMatrices computeCamera(const LoadedScene& scene, float aspect);
 
 }  // namespace pbr

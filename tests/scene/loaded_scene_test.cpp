@@ -6,23 +6,40 @@
 
 #include "core/error.h"
 
-#include "render_test_util.h"
+#include "scene/camera.h"
+#include "scene/loaded_scene.h"
+#include "scene_test_util.h"
 
 namespace {
 
 using namespace pbr::test;
 
+pbr::Scene sphereScene() {
+    pbr::Scene scene;
+    pbr::ModelDesc sphere;
+    sphere.builtin = "sphere";
+    scene.models.push_back(sphere);
+    return scene;
+}
+
+pbr::ModelDesc gltfModel(const std::filesystem::path& path) {
+    pbr::ModelDesc desc;
+    desc.path = path;
+    return desc;
+}
+
 // A glTF with no geometry, only a perspective camera at (0, 0, 7) looking down −Z.
 std::filesystem::path writeCameraGltf(const std::filesystem::path& dir) {
-    return writeFile(dir, "camera.gltf",
+    return writeFile(dir / "camera.gltf",
                      R"({"asset":{"version":"2.0"},
                          "cameras":[{"name":"cam","type":"perspective","perspective":{"yfov":0.5,"znear":0.1,"zfar":50}}],
                          "nodes":[{"camera":0,"translation":[0,0,7]}],"scenes":[{"nodes":[0]}],"scene":0})");
 }
 
 TEST(LoadedScene, GltfCameraOfAnInvisibleModel) {
-    pbr::Scene scene = darkSphereScene();
-    scene.models.push_back(gltfModel(writeCameraGltf(testDir())));
+    pbr::Scene scene = sphereScene();
+    TempDir dir;
+    scene.models.push_back(gltfModel(writeCameraGltf(dir.path)));
     scene.models[1].visible = false;
     scene.camera = {};
     scene.camera.mode = pbr::CameraMode::Gltf;
@@ -38,12 +55,13 @@ TEST(LoadedScene, GltfCameraOfAnInvisibleModel) {
 // An invisible model before the camera's model shifts LoadedScene::models, so camera.model must
 // not be used as an index into it.
 TEST(LoadedScene, CameraModelIndexCountsInvisibleModels) {
-    pbr::Scene scene = darkSphereScene();
+    pbr::Scene scene = sphereScene();
     pbr::ModelDesc hidden;
     hidden.builtin = "sphere";
     hidden.visible = false;
     scene.models.insert(scene.models.begin(), hidden);          // 0: hidden sphere
-    scene.models.push_back(gltfModel(writeCameraGltf(testDir())));  // 2: the camera
+    TempDir dir;
+    scene.models.push_back(gltfModel(writeCameraGltf(dir.path)));  // 2: the camera
     scene.camera = {};
     scene.camera.mode = pbr::CameraMode::Gltf;
     scene.camera.model = 2;

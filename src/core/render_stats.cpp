@@ -1,4 +1,4 @@
-#include "render/render_stats.h"
+#include "core/render_stats.h"
 
 #include <sys/resource.h>
 

@@ -1,0 +1,72 @@
+#include "scene/loaded_scene.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "assets/builtin_models.h"
+#include "assets/gltf_loader.h"
+#include "core/error.h"
+#include "core/log.h"
+#include "scene/scene_json.h"
+
+namespace pbr {
+
+LoadedScene loadScene(const Scene& scene, RenderStats& stats) {
+    StageTimer timer(stats, "load");
+    LoadedScene loaded;
+    loaded.scene = scene;
+    for (const ModelDesc& desc : scene.models) {
+        PlacedModel placed;
+        placed.visible = desc.visible;
+        placed.model = desc.builtin.empty() ? loadGltf(desc.path) : makeBuiltinModel(desc.builtin);
+        for (const std::string& warning : placed.model.warnings) log::warn(warning);
+        applyMaterialOverrides(placed.model, desc.materials, scene.sourceFile);
+        placed.transform = desc.transform.toMatrix();
+        loaded.models.push_back(std::move(placed));
+    }
+    checkSceneMemory(loaded, kSceneMemoryCeiling);
+    return loaded;
+}
+
+void checkSceneMemory(const LoadedScene& scene, size_t ceiling) {
+    const size_t bytes = sceneDeviceBytes(scene);
+    if (bytes <= ceiling) return;
+    auto mib = [](size_t b) { return std::to_string((b + (1 << 20) - 1) >> 20) + " MiB"; };
+    throw InputError(scene.scene.sourceFile.empty() ? "scene" : scene.scene.sourceFile.string(),
+                     "the scene needs " + mib(bytes) + " of texture and geometry memory, above the ceiling of " +
+                         mib(ceiling) + " (docs/scene-format.md, Resource limits): use smaller textures or fewer models");
+}
+
+size_t sceneDeviceBytes(const LoadedScene& scene) {
+    size_t bytes = 0;
+    for (const PlacedModel& placed : scene.models) {
+        if (!placed.visible) continue;
+        for (const ImageData& image : placed.model.images)
+            bytes += size_t(image.width) * image.height * 4 * 4 / 3;  // RGBA8 + mip chain
+        for (const Mesh& mesh : placed.model.meshes)
+            for (const Primitive& prim : mesh.primitives)
+                bytes += prim.vertices.size() * sizeof(Vertex) + prim.indices.size() * sizeof(uint32_t);
+    }
+    return bytes;
+}
+
+bool sceneBounds(const LoadedScene& scene, glm::vec3& lo, glm::vec3& hi) {
+    lo = glm::vec3(std::numeric_limits<float>::max());
+    hi = -lo;
+    for (const PlacedModel& placed : scene.models) {
+        if (!placed.visible) continue;
+        const glm::vec3 mlo = placed.model.boundsMin(), mhi = placed.model.boundsMax();
+        if (mlo.x > mhi.x) continue;
+        for (int corner = 0; corner < 8; ++corner) {
+            const glm::vec3 p((corner & 1) ? mhi.x : mlo.x, (corner & 2) ? mhi.y : mlo.y,
+                              (corner & 4) ? mhi.z : mlo.z);
+            const glm::vec3 w = glm::vec3(placed.transform * glm::vec4(p, 1.0f));
+            lo = glm::min(lo, w);
+            hi = glm::max(hi, w);
+        }
+    }
+    return lo.x <= hi.x;
+}
+
+}  // namespace pbr
