@@ -11,20 +11,14 @@ layout(location = 3) in vec2 inUv0;
 layout(location = 4) in vec2 inUv1;
 layout(location = 5) in vec4 inColor;
 
-layout(set = 0, binding = 0) uniform Frame { FrameUniforms frame; };
-layout(set = 0, binding = 1) uniform samplerCube environmentMap;
-layout(set = 0, binding = 2) uniform samplerCube prefilteredMap;
-layout(set = 0, binding = 3) uniform sampler2D brdfLut;
-layout(set = 1, binding = 0) uniform Material { MaterialUniforms material; };
-layout(set = 1, binding = 1) uniform sampler2D textures[5];
+layout(set = 0, binding = kBindingFrameUniforms) uniform Frame { FrameUniforms frame; };
+layout(set = 0, binding = kBindingEnvironment) uniform samplerCube environmentMap;
+layout(set = 0, binding = kBindingPrefiltered) uniform samplerCube prefilteredMap;
+layout(set = 0, binding = kBindingBrdfLut) uniform sampler2D brdfLut;
+layout(set = 1, binding = kBindingMaterialUniforms) uniform Material { MaterialUniforms material; };
+layout(set = 1, binding = kBindingMaterialTextures) uniform sampler2D textures[kTextureSlotCount];
 
 layout(location = 0) out vec4 outColor;
-
-// Debug views, in pbr::DebugView order.
-const int kViewFinal = 0, kViewBaseColor = 1, kViewNormal = 2, kViewTangent = 3, kViewUv0 = 4,
-          kViewMetallic = 5, kViewRoughness = 6, kViewOcclusion = 7, kViewEmissive = 8,
-          kViewFresnel = 9, kViewDistribution = 10, kViewGeometry = 11, kViewDiffuse = 12,
-          kViewSpecular = 13, kViewDirect = 14, kViewIbl = 15, kViewAmbient = 16, kViewDepth = 17;
 
 bool hasTexture(int slot) { return (material.texCoordB.y & (1 << slot)) != 0; }
 

@@ -9,7 +9,7 @@ layout(location = 3) in vec2 inUv0;
 layout(location = 4) in vec2 inUv1;
 layout(location = 5) in vec4 inColor;
 
-layout(set = 0, binding = 0) uniform Frame { FrameUniforms frame; };
+layout(set = 0, binding = kBindingFrameUniforms) uniform Frame { FrameUniforms frame; };
 
 layout(push_constant) uniform Draw {
     mat4 model;

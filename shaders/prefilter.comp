@@ -3,12 +3,13 @@
 // Split-sum pre-filtering (Karis 2013): one mip of the specular cube for one roughness, by GGX
 // importance sampling with n = v = r, weighted by n·l, reading the source mip that matches each
 // sample's solid angle (filtered importance sampling, Colbert & Křivánek 2007).
-#include "shared/brdf.h"
-#include "shared/cube_directions.glsl"
+#include "shared/cube_directions.h"
+#include "shared/ggx_sampling.h"
+#include "shared/gpu_types.h"
 
 layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
-layout(set = 0, binding = 0) uniform samplerCube source;
-layout(set = 0, binding = 1, rgba32f) uniform writeonly image2DArray target;
+layout(set = 0, binding = kBindingPrefilterSource) uniform samplerCube source;
+layout(set = 0, binding = kBindingPrefilterTarget, rgba32f) uniform writeonly image2DArray target;
 
 layout(push_constant) uniform Params {
     float roughness;
@@ -21,27 +22,21 @@ layout(push_constant) uniform Params {
 void main() {
     uvec3 id = gl_GlobalInvocationID;
     if (id.x >= params.targetSize || id.y >= params.targetSize) return;
-    vec3 n = cubeDirection(id.z, (vec2(id.xy) + 0.5) / float(params.targetSize));
+    vec3 n = cubeDirection(int(id.z), (vec2(id.xy) + 0.5) / float(params.targetSize));
     if (params.roughness == 0.0) {  // the mirror level is a copy of the source
         imageStore(target, ivec3(id), vec4(textureLod(source, n, 0.0).rgb, 1.0));
         return;
     }
     float alpha = params.roughness * params.roughness;
     mat3 basis = basisAround(n);
-    float texelSolidAngle = 4.0 * kPi / (6.0 * params.sourceFaceSize * params.sourceFaceSize);
     vec3 sum = vec3(0.0);
     float weight = 0.0;
     for (uint i = 0u; i < params.sampleCount; ++i) {
-        vec3 h = basis * sampleGgxHalfVector(fibonacciPoint(i, params.sampleCount), alpha);
-        float NoH = max(dot(n, h), kMinDot);
-        vec3 l = 2.0 * NoH * h - n;
-        float NoL = dot(n, l);
-        if (NoL <= 0.0) continue;
-        float pdf = D_GGX(NoH, alpha) * 0.25;  // D(n·h)/(4 v·h) with v = n
-        float sampleSolidAngle = 1.0 / (float(params.sampleCount) * pdf);
-        float lod = clamp(0.5 * log2(sampleSolidAngle / texelSolidAngle) + 1.0, 0.0, params.sourceMipCount - 1.0);
-        sum += textureLod(source, l, lod).rgb * NoL;
-        weight += NoL;
+        GgxSample s = ggxSample(i, params.sampleCount, alpha, basis, n);
+        if (s.NoL <= 0.0) continue;
+        float lod = filteredLod(s.pdf, params.sampleCount, params.sourceFaceSize, params.sourceMipCount);
+        sum += textureLod(source, s.l, lod).rgb * s.NoL;
+        weight += s.NoL;
     }
     imageStore(target, ivec3(id), vec4(sum / max(weight, 1e-6), 1.0));
 }

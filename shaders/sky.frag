@@ -4,8 +4,8 @@
 #include "shared/environment.glsl"
 
 layout(location = 0) in vec2 inNdc;
-layout(set = 0, binding = 0) uniform Frame { FrameUniforms frame; };
-layout(set = 0, binding = 1) uniform samplerCube environmentMap;
+layout(set = 0, binding = kBindingFrameUniforms) uniform Frame { FrameUniforms frame; };
+layout(set = 0, binding = kBindingEnvironment) uniform samplerCube environmentMap;
 
 layout(location = 0) out vec4 outColor;
 

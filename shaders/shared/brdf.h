@@ -6,11 +6,11 @@
 #ifndef PBR_BRDF_H
 #define PBR_BRDF_H
 
+#include "shared/constants.h"
 #include "shared/glsl_compat.h"
 
 PBR_BEGIN
 
-PBR_CONST float kPi = 3.14159265358979f;
 PBR_CONST float kMinDot = 1e-4f;  // guards (n·l)(n·v) divisions at grazing angles
 
 // The weight of Schlick's (1 − x)⁵ in Karis's spherical-Gaussian form ("Real Shading in Unreal
@@ -85,31 +85,6 @@ PBR_FN vec3 evalBrdf(vec3 n, vec3 l, vec3 v, vec3 baseColor, float metallic, flo
     float D = D_GGX(NoH, alpha);
     float G = G_Smith(NoL, NoV, kPunctual(roughness));
     return diffuseBrdfCoupled(baseColor, f0, metallic, NoL, NoV) + specularBrdf(F, D, G, NoL, NoV);
-}
-
-// Golden-ratio / Fibonacci low-discrepancy point i of n in [0,1)² (Martin Roberts), as the thesis.
-PBR_FN vec2 fibonacciPoint(uint i, uint n) {
-    return vec2(fract(float(i + 1u) * 0.618033988749895f), (float(i) + 0.5f) / float(n));
-}
-
-// GGX importance sample: a half vector around +Z (tangent space) with pdf D(h)(n·h).
-// α² is clamped as in D_GGX, so pdf and sampler agree and ξ.y = 1 at α = 0 is not 0/0.
-PBR_FN vec3 sampleGgxHalfVector(vec2 xi, float alpha) {
-    float a2 = max(alpha * alpha, 1e-7f);
-    float phi = 2.0f * kPi * xi.x;
-    float cosTheta = sqrt((1.0f - xi.y) / (1.0f + (a2 - 1.0f) * xi.y));
-    float sinTheta = sqrt(max(1.0f - cosTheta * cosTheta, 0.0f));
-    return vec3(sinTheta * cos(phi), sinTheta * sin(phi), cosTheta);
-}
-
-// An orthonormal basis around n (Duff et al. 2017, "Building an Orthonormal Basis, Revisited").
-PBR_FN mat3 basisAround(vec3 n) {
-    float s = n.z >= 0.0f ? 1.0f : -1.0f;
-    float a = -1.0f / (s + n.z);
-    float b = n.x * n.y * a;
-    vec3 t = vec3(1.0f + s * n.x * n.x * a, s * b, -s * n.x);
-    vec3 bt = vec3(b, s + n.y * n.y * a, -n.y);
-    return mat3(t, bt, n);
 }
 
 PBR_END

@@ -4,8 +4,21 @@
 #define PBR_GPU_TYPES_H
 
 #include "shared/glsl_compat.h"
+#include "shared/render_modes.h"
 
 PBR_BEGIN
+
+// Descriptor bindings. Forward pass: set 0 per frame, set 1 per material.
+PBR_CONST int kBindingFrameUniforms = 0;
+PBR_CONST int kBindingEnvironment = 1;   // radiance cube with mips
+PBR_CONST int kBindingPrefiltered = 2;   // split-sum specular cube
+PBR_CONST int kBindingBrdfLut = 3;       // split-sum (A, B) table
+PBR_CONST int kBindingMaterialUniforms = 0;
+PBR_CONST int kBindingMaterialTextures = 1;  // array of kTextureSlotCount
+PBR_CONST int kTextureSlotCount = 5;
+// IBL pre-computation (compute): source cube and target storage image.
+PBR_CONST int kBindingPrefilterSource = 0;
+PBR_CONST int kBindingPrefilterTarget = 1;
 
 PBR_CONST int kMaxLights = 16;
 
@@ -22,11 +35,6 @@ struct GpuLight {
     vec4 colorR0;        // rgb colour × intensity, w reference distance r0
     vec4 cone;           // x cos(inner), y cos(outer), z falloff model, w unused
 };
-
-// IBL modes and debug views (the same order as pbr::IblMode / pbr::DebugView).
-PBR_CONST int kIblImportance = 0;
-PBR_CONST int kIblSplitSum = 1;
-PBR_CONST int kIblOff = 2;
 
 struct FrameUniforms {
     mat4 viewProj;

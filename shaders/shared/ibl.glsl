@@ -1,35 +1,28 @@
 // Image-based lighting (GLSL only: it samples textures). Specular by GGX importance sampling with
-// the thesis's Fibonacci sequence (its Algorithm 3) plus filtered importance sampling (Colbert &
-// Křivánek 2007): each sample reads the mip whose texel solid angle matches the sample's.
+// the thesis's Fibonacci sequence (its Algorithm 3) plus filtered importance sampling, or by the
+// split-sum approximation; diffuse from pre-convolved SH9.
 #ifndef PBR_IBL_GLSL
 #define PBR_IBL_GLSL
 
 #include "shared/brdf.h"
 #include "shared/environment.glsl"
+#include "shared/ggx_sampling.h"
+#include "shared/sh9.h"
 
 vec3 importanceSampledSpecular(samplerCube cube, vec3 n, vec3 v, vec3 f0, float roughness,
                                uint sampleCount, float faceSize, float mipCount, vec4 env) {
     float alpha = max(roughness * roughness, 1e-4);
     float NoV = max(dot(n, v), kMinDot);
     mat3 basis = basisAround(n);
-    // Solid angle of one texel of the top mip (cube: 6 faces of faceSize² texels).
-    float texelSolidAngle = 4.0 * kPi / (6.0 * faceSize * faceSize);
     vec3 sum = vec3(0.0);
     for (uint i = 0u; i < sampleCount; ++i) {
-        vec3 h = basis * sampleGgxHalfVector(fibonacciPoint(i, sampleCount), alpha);
-        float VoH = dot(v, h);
-        vec3 l = 2.0 * VoH * h - v;
-        float NoL = dot(n, l);
-        if (NoL <= 0.0 || VoH <= 0.0) continue;
-        float NoH = max(dot(n, h), kMinDot);
-        float pdf = D_GGX(NoH, alpha) * NoH / (4.0 * VoH);
-        float sampleSolidAngle = 1.0 / (float(sampleCount) * pdf);
-        float lod = clamp(0.5 * log2(sampleSolidAngle / texelSolidAngle) + 1.0, 0.0, mipCount - 1.0);
-        vec3 radiance = sampleEnvironment(cube, l, lod, env);
+        GgxSample s = ggxSample(i, sampleCount, alpha, basis, v);
+        if (s.NoL <= 0.0 || s.VoH <= 0.0) continue;
+        vec3 radiance = sampleEnvironment(cube, s.l, filteredLod(s.pdf, sampleCount, faceSize, mipCount), env);
         // f·(n·l)/pdf with pdf = D(n·h)/(4 v·h): the D terms cancel.
-        float G = G_Smith(NoL, NoV, kIbl(alpha));
-        float Gvis = G * VoH / (NoH * NoV);
-        sum += radiance * F_SchlickSG(f0, VoH) * Gvis;
+        float G = G_Smith(s.NoL, NoV, kIbl(alpha));
+        float Gvis = G * s.VoH / (s.NoH * NoV);
+        sum += radiance * F_SchlickSG(f0, s.VoH) * Gvis;
     }
     return sum / float(sampleCount);
 }
@@ -46,15 +39,12 @@ vec3 splitSumSpecular(samplerCube prefiltered, sampler2D lut, vec3 n, vec3 v, ve
     return radiance * (f0 * ab.x + ab.y);
 }
 
-// Irradiance from pre-convolved 9-coefficient SH: returns E(n)/π (white-Lambertian radiance).
+// Irradiance from pre-convolved SH9 coefficients (sh[i] = shCosineBand(i)·L_i): E(n)/π, the
+// radiance of a white Lambertian surface. `n` is in the environment's own frame.
 vec3 shIrradiance(vec4 sh[9], vec3 n) {
-    vec3 d = n;
-    return max(sh[0].rgb * 0.282095
-             + sh[1].rgb * (0.488603 * d.y) + sh[2].rgb * (0.488603 * d.z) + sh[3].rgb * (0.488603 * d.x)
-             + sh[4].rgb * (1.092548 * d.x * d.y) + sh[5].rgb * (1.092548 * d.y * d.z)
-             + sh[6].rgb * (0.315392 * (3.0 * d.z * d.z - 1.0))
-             + sh[7].rgb * (1.092548 * d.x * d.z) + sh[8].rgb * (0.546274 * (d.x * d.x - d.y * d.y)),
-             vec3(0.0));
+    vec3 e = vec3(0.0);
+    for (int i = 0; i < kShCount; ++i) e += sh[i].rgb * shBasis(i, n);
+    return max(e, vec3(0.0));
 }
 
 #endif

@@ -4,17 +4,9 @@
 #include <string>
 
 #include "core/error.h"
+#include "shared/cube_directions.h"
 
 namespace pbr {
-
-int fullMipCount(int size) {
-    int count = 1;
-    while (size > 1) {
-        size >>= 1;
-        ++count;
-    }
-    return count;
-}
 
 Cubemap makeCubemap(int size) {
     PBR_CHECK(size >= 1, "cube face size " + std::to_string(size));
@@ -37,29 +29,7 @@ const float* cubeTexel(const Cubemap& cube, int level, int face, int x, int y) {
 }
 
 glm::vec3 cubeDirection(int face, float u, float v) {
-    const float sc = 2.0f * u - 1.0f, tc = 2.0f * v - 1.0f;
-    glm::vec3 d;
-    switch (face) {
-        case kFacePosX:
-            d = {1.0f, -tc, -sc};
-            break;
-        case kFaceNegX:
-            d = {-1.0f, -tc, sc};
-            break;
-        case kFacePosY:
-            d = {sc, 1.0f, tc};
-            break;
-        case kFaceNegY:
-            d = {sc, -1.0f, -tc};
-            break;
-        case kFacePosZ:
-            d = {sc, -tc, 1.0f};
-            break;
-        default:
-            d = {-sc, -tc, -1.0f};
-            break;
-    }
-    return glm::normalize(d);
+    return shader::cubeDirection(face, glm::vec2(u, v));
 }
 
 void cubeFaceUv(glm::vec3 d, int& face, float& u, float& v) {

@@ -6,6 +6,7 @@
 #include <glm/glm.hpp>
 #include <vector>
 
+#include "core/mip_levels.h"
 #include "environment/sh.h"
 #include "scene/scene.h"
 
@@ -26,7 +27,6 @@ struct Cubemap {
 inline int cubeLevelSize(const Cubemap& cube, int level) {
     return std::max(1, cube.size >> level);
 }
-int fullMipCount(int size);  // floor(log2(size)) + 1
 
 // A cube with level 0 allocated (zeros, alpha 1) and mipCount = 1.
 Cubemap makeCubemap(int size);

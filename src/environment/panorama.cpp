@@ -6,12 +6,11 @@
 
 #include "core/error.h"
 #include "environment/cube_fill.h"
+#include "shared/constants.h"
 
 namespace pbr {
 
-namespace {
-constexpr float kPi = 3.14159265358979f;
-}
+using shader::kPi;
 
 glm::vec2 panoramaUv(glm::vec3 d) {
     const float u = 0.5f + std::atan2(d.z, d.x) / (2.0f * kPi);

@@ -3,19 +3,12 @@
 #include <algorithm>
 
 #include "environment/cubemap.h"
+#include "shared/sh9.h"
 
 namespace pbr {
 
 void shBasis(glm::vec3 d, float out[9]) {
-    out[0] = 0.282095f;
-    out[1] = 0.488603f * d.y;
-    out[2] = 0.488603f * d.z;
-    out[3] = 0.488603f * d.x;
-    out[4] = 1.092548f * d.x * d.y;
-    out[5] = 1.092548f * d.y * d.z;
-    out[6] = 0.315392f * (3.0f * d.z * d.z - 1.0f);
-    out[7] = 1.092548f * d.x * d.z;
-    out[8] = 0.546274f * (d.x * d.x - d.y * d.y);
+    for (int i = 0; i < shader::kShCount; ++i) out[i] = shader::shBasis(i, d);
 }
 
 ShIrradiance projectSh9(const Cubemap& cube, int level) {
@@ -43,12 +36,9 @@ ShIrradiance projectSh9(const Cubemap& cube, int level) {
 }
 
 glm::vec3 shIrradiance(const ShIrradiance& sh, glm::vec3 n) {
-    static constexpr float kBand[9] = {1.0f,  2.0f / 3.0f, 2.0f / 3.0f, 2.0f / 3.0f, 0.25f,
-                                       0.25f, 0.25f,       0.25f,       0.25f};
-    float basis[9];
-    shBasis(n, basis);
     glm::vec3 e(0.0f);
-    for (int i = 0; i < 9; ++i) e += sh.coeffs[i] * (kBand[i] * basis[i]);
+    for (int i = 0; i < shader::kShCount; ++i)
+        e += sh.coeffs[i] * (shader::shCosineBand(i) * shader::shBasis(i, n));
     return glm::max(e, glm::vec3(0.0f));
 }
 

@@ -1,7 +1,6 @@
 #include "gpu/resources.h"
 
 #include <algorithm>
-#include <bit>
 #include <cstring>
 
 namespace pbr::gpu {
@@ -24,10 +23,6 @@ Buffer createHostBuffer(const Context& ctx, std::span<const std::byte> data, vk:
     Buffer buf = createHostBuffer(ctx, data.size(), usage);
     if (!data.empty()) std::memcpy(buf.mapped, data.data(), data.size());
     return buf;
-}
-
-uint32_t mipCountFor(uint32_t width, uint32_t height) {
-    return uint32_t(std::bit_width(std::max(width, height)));
 }
 
 Image createImage(const Context& ctx, const ImageDesc& desc) {

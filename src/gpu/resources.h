@@ -43,9 +43,6 @@ struct ImageDesc {
 
 Image createImage(const Context& ctx, const ImageDesc& desc);
 
-// Full mip chain length for a size.
-uint32_t mipCountFor(uint32_t width, uint32_t height);
-
 // Records a layout transition of all mips/layers with synchronization2 (coarse stages: offline
 // rendering does few transitions, so simplicity wins over minimal barriers).
 void transition(const vk::raii::CommandBuffer& cmd, const Image& image, vk::ImageLayout from,

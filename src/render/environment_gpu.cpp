@@ -5,6 +5,7 @@
 #include "environment/cubemap.h"
 #include "environment/ibl_cache.h"
 #include "image/image_io.h"
+#include "shared/sh9.h"
 
 namespace pbr {
 namespace {
@@ -19,11 +20,10 @@ vk::raii::Sampler cubeSampler(const gpu::Context& ctx) {
                                        .maxLod = VK_LOD_CLAMP_NONE});
 }
 
-// Ramamoorthi & Hanrahan 2001: E = Σ Â_l L_lm Y_lm with Â = (π, 2π/3, π/4); the shader wants E/π.
+// The shader evaluates E(n)/π = Σ sh[i] Y_i(n): the coefficients arrive pre-convolved.
 std::array<glm::vec4, 9> convolvedSh(const ShIrradiance& sh) {
-    const float band[9] = {1.0f, 2.0f / 3.0f, 2.0f / 3.0f, 2.0f / 3.0f, 0.25f, 0.25f, 0.25f, 0.25f, 0.25f};
     std::array<glm::vec4, 9> out{};
-    for (int i = 0; i < 9; ++i) out[i] = glm::vec4(sh.coeffs[i] * band[i], 0.0f);
+    for (int i = 0; i < shader::kShCount; ++i) out[i] = glm::vec4(sh.coeffs[i] * shader::shCosineBand(i), 0.0f);
     return out;
 }
 

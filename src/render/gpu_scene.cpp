@@ -3,6 +3,7 @@
 #include <cstring>
 #include <map>
 
+#include "core/mip_levels.h"
 #include "shared/gpu_types.h"
 
 namespace pbr {
@@ -41,7 +42,7 @@ gpu::Image uploadTexture(gpu::Context& ctx, const ImageData& data, bool srgb) {
     gpu::Image image = gpu::createImage(
         ctx, {.format = srgb ? vk::Format::eR8G8B8A8Srgb : vk::Format::eR8G8B8A8Unorm,
               .extent = {w, h},
-              .mipLevels = gpu::mipCountFor(w, h),
+              .mipLevels = uint32_t(fullMipCount(int(w), int(h))),
               .usage = vk::ImageUsageFlagBits::eSampled | vk::ImageUsageFlagBits::eTransferDst |
                        vk::ImageUsageFlagBits::eTransferSrc});
     gpu::uploadWithMips(ctx, image, bytesOf(data.rgba));

@@ -4,8 +4,10 @@
 #include <cstring>
 
 #include "brdf_lut.comp.spv.h"
+#include "core/mip_levels.h"
 #include "gpu/pipeline.h"
 #include "prefilter.comp.spv.h"
+#include "shared/gpu_types.h"
 
 namespace pbr {
 namespace {
@@ -32,15 +34,15 @@ void imageBarrier(const vk::raii::CommandBuffer& cmd, const gpu::Image& image, v
 int prefilterSizeFor(int faceSize) { return std::min(faceSize, kPrefilterMaxSize); }
 
 int prefilterLevelsFor(int faceSize) {
-    return std::min(kPrefilterLevels, int(gpu::mipCountFor(uint32_t(prefilterSizeFor(faceSize)), 1)));
+    return std::min(kPrefilterLevels, fullMipCount(prefilterSizeFor(faceSize)));
 }
 
 IblPrecompute::IblPrecompute(const gpu::Context& ctx) {
     const vk::raii::Device& device = ctx.device();
     const std::array bindings = {
-        vk::DescriptorSetLayoutBinding{.binding = 0, .descriptorType = vk::DescriptorType::eCombinedImageSampler,
+        vk::DescriptorSetLayoutBinding{.binding = shader::kBindingPrefilterSource, .descriptorType = vk::DescriptorType::eCombinedImageSampler,
                                        .descriptorCount = 1, .stageFlags = vk::ShaderStageFlagBits::eCompute},
-        vk::DescriptorSetLayoutBinding{.binding = 1, .descriptorType = vk::DescriptorType::eStorageImage,
+        vk::DescriptorSetLayoutBinding{.binding = shader::kBindingPrefilterTarget, .descriptorType = vk::DescriptorType::eStorageImage,
                                        .descriptorCount = 1, .stageFlags = vk::ShaderStageFlagBits::eCompute}};
     setLayout_ = device.createDescriptorSetLayout({.bindingCount = uint32_t(bindings.size()), .pBindings = bindings.data()});
     const vk::PushConstantRange push{.stageFlags = vk::ShaderStageFlagBits::eCompute, .size = sizeof(PushParams)};
@@ -87,9 +89,9 @@ gpu::Image IblPrecompute::prefilter(gpu::Context& ctx, const gpu::Image& radianc
     for (uint32_t m = 0; m < out.mipLevels; ++m) {
         const vk::DescriptorImageInfo targetInfo{.imageView = *mipViews[m], .imageLayout = vk::ImageLayout::eGeneral};
         ctx.device().updateDescriptorSets(
-            {vk::WriteDescriptorSet{.dstSet = *sets[m], .dstBinding = 0, .descriptorCount = 1,
+            {vk::WriteDescriptorSet{.dstSet = *sets[m], .dstBinding = shader::kBindingPrefilterSource, .descriptorCount = 1,
                                     .descriptorType = vk::DescriptorType::eCombinedImageSampler, .pImageInfo = &sourceInfo},
-             vk::WriteDescriptorSet{.dstSet = *sets[m], .dstBinding = 1, .descriptorCount = 1,
+             vk::WriteDescriptorSet{.dstSet = *sets[m], .dstBinding = shader::kBindingPrefilterTarget, .descriptorCount = 1,
                                     .descriptorType = vk::DescriptorType::eStorageImage, .pImageInfo = &targetInfo}},
             {});
     }
@@ -122,7 +124,7 @@ gpu::Image IblPrecompute::brdfLut(gpu::Context& ctx) {
     pool_.reset();
     vk::raii::DescriptorSets sets(ctx.device(), {.descriptorPool = *pool_, .descriptorSetCount = 1, .pSetLayouts = &*lutSetLayout_});
     const vk::DescriptorImageInfo targetInfo{.imageView = *arrayView, .imageLayout = vk::ImageLayout::eGeneral};
-    ctx.device().updateDescriptorSets({vk::WriteDescriptorSet{.dstSet = *sets[0], .dstBinding = 1, .descriptorCount = 1,
+    ctx.device().updateDescriptorSets({vk::WriteDescriptorSet{.dstSet = *sets[0], .dstBinding = shader::kBindingPrefilterTarget, .descriptorCount = 1,
                                                               .descriptorType = vk::DescriptorType::eStorageImage,
                                                               .pImageInfo = &targetInfo}},
                                       {});

@@ -5,18 +5,19 @@
 #include <glm/glm.hpp>
 
 #include "gpu/context.h"
+#include "shared/gpu_types.h"
 
 namespace pbr {
 
-// Binding numbers, matching shaders/pbr.frag and shaders/sky.frag.
+// Binding numbers: shaders/shared/gpu_types.h defines them for the shaders and for us.
 struct Bindings {
-    static constexpr uint32_t kFrameUniforms = 0;  // set 0
-    static constexpr uint32_t kEnvironment = 1;    // set 0: radiance cube with mips
-    static constexpr uint32_t kPrefiltered = 2;    // set 0: split-sum specular cube
-    static constexpr uint32_t kBrdfLut = 3;        // set 0: split-sum (A, B) table
-    static constexpr uint32_t kMaterialUniforms = 0;  // set 1
-    static constexpr uint32_t kMaterialTextures = 1;  // set 1, array of 5
-    static constexpr uint32_t kTextureSlots = 5;
+    static constexpr uint32_t kFrameUniforms = shader::kBindingFrameUniforms;  // set 0
+    static constexpr uint32_t kEnvironment = shader::kBindingEnvironment;
+    static constexpr uint32_t kPrefiltered = shader::kBindingPrefiltered;
+    static constexpr uint32_t kBrdfLut = shader::kBindingBrdfLut;
+    static constexpr uint32_t kMaterialUniforms = shader::kBindingMaterialUniforms;  // set 1
+    static constexpr uint32_t kMaterialTextures = shader::kBindingMaterialTextures;
+    static constexpr uint32_t kTextureSlots = shader::kTextureSlotCount;
 };
 
 // Push constants of pbr.vert.

@@ -100,9 +100,7 @@ shader::FrameUniforms frameUniforms(const LoadedScene& loaded, const CameraMatri
         for (const PlacedModel& placed : loaded.models)
             for (const PunctualLight& light : placed.model.lights)
                 if (count < shader::kMaxLights) u.lights[count++] = toGpu(light, placed.transform);
-    const int ibl = r.ibl == IblMode::Off ? shader::kIblOff
-                    : r.ibl == IblMode::SplitSum ? shader::kIblSplitSum : shader::kIblImportance;
-    u.modes = {ibl, int(r.view), count, r.iblDiffuse ? 1 : 0};
+    u.modes = {int(r.ibl), int(r.view), count, r.iblDiffuse ? 1 : 0};
     u.background = r.backgroundColor;
     u.depthRange = {cam.nearPlane, cam.farPlane, 0.0f, 0.0f};
     for (int i = 0; i < 9; ++i) u.sh[i] = env.sh[i];

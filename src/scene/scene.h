@@ -12,6 +12,7 @@
 
 #include "assets/model.h"
 #include "image/tonemap.h"
+#include "shared/render_modes.h"
 
 namespace pbr {
 
@@ -95,15 +96,32 @@ struct CameraDesc {
     std::optional<int> gltfIndex;
 };
 
+// Values are the shaders' codes (shaders/shared/render_modes.h), passed through unchanged.
 enum class IblMode {
-    Importance,  // thesis Algorithm 3: GGX importance sampling at render time
-    SplitSum,    // prefiltered environment + BRDF LUT
-    Off,         // no image-based light
+    Importance = shader::kIblImportance,  // thesis Algorithm 3: GGX importance sampling at render time
+    SplitSum = shader::kIblSplitSum,      // prefiltered environment + BRDF LUT
+    Off = shader::kIblOff,                // no image-based light
 };
 
 enum class DebugView {
-    Final, BaseColor, Normal, Tangent, Uv0, Metallic, Roughness, Occlusion, Emissive,
-    Fresnel, Distribution, Geometry, Diffuse, Specular, Direct, Ibl, Ambient, Depth,
+    Final = shader::kViewFinal,
+    BaseColor = shader::kViewBaseColor,
+    Normal = shader::kViewNormal,
+    Tangent = shader::kViewTangent,
+    Uv0 = shader::kViewUv0,
+    Metallic = shader::kViewMetallic,
+    Roughness = shader::kViewRoughness,
+    Occlusion = shader::kViewOcclusion,
+    Emissive = shader::kViewEmissive,
+    Fresnel = shader::kViewFresnel,
+    Distribution = shader::kViewDistribution,
+    Geometry = shader::kViewGeometry,
+    Diffuse = shader::kViewDiffuse,
+    Specular = shader::kViewSpecular,
+    Direct = shader::kViewDirect,
+    Ibl = shader::kViewIbl,
+    Ambient = shader::kViewAmbient,
+    Depth = shader::kViewDepth,
 };
 
 struct RenderSettings {

@@ -51,6 +51,7 @@
 #include "image/image_io.h"
 #include "render_test_util.h"
 #include "shared/brdf.h"
+#include "shared/ggx_sampling.h"
 
 namespace {
 

@@ -8,6 +8,7 @@
 
 #include "shading/shading_test_util.h"
 #include "shared/brdf.h"
+#include "shared/ggx_sampling.h"
 
 namespace pbr::shader {
 namespace {

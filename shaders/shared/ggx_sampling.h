@@ -1,0 +1,72 @@
+// GGX importance sampling, shared by every integrator of the GGX lobe: the importance-sampled IBL
+// (ibl.glsl), split-sum prefiltering (prefilter.comp), the BRDF table (brdf_lut.comp) and the CPU
+// tests. The thesis's sequence (its Algorithm 3) with filtered importance sampling (Colbert &
+// Křivánek 2007).
+#ifndef PBR_GGX_SAMPLING_H
+#define PBR_GGX_SAMPLING_H
+
+#include "shared/brdf.h"
+#include "shared/constants.h"
+#include "shared/glsl_compat.h"
+
+PBR_BEGIN
+
+// Golden-ratio / Fibonacci low-discrepancy point i of n in [0,1)² (Martin Roberts), as the thesis.
+PBR_FN vec2 fibonacciPoint(uint i, uint n) {
+    return vec2(fract(float(i + 1u) * 0.618033988749895f), (float(i) + 0.5f) / float(n));
+}
+
+// GGX importance sample: a half vector around +Z (tangent space) with pdf D(h)(n·h).
+// α² is clamped as in D_GGX, so pdf and sampler agree and ξ.y = 1 at α = 0 is not 0/0.
+PBR_FN vec3 sampleGgxHalfVector(vec2 xi, float alpha) {
+    float a2 = max(alpha * alpha, 1e-7f);
+    float phi = 2.0f * kPi * xi.x;
+    float cosTheta = sqrt((1.0f - xi.y) / (1.0f + (a2 - 1.0f) * xi.y));
+    float sinTheta = sqrt(max(1.0f - cosTheta * cosTheta, 0.0f));
+    return vec3(sinTheta * cos(phi), sinTheta * sin(phi), cosTheta);
+}
+
+// An orthonormal basis around n (Duff et al. 2017, "Building an Orthonormal Basis, Revisited").
+PBR_FN mat3 basisAround(vec3 n) {
+    float s = n.z >= 0.0f ? 1.0f : -1.0f;
+    float a = -1.0f / (s + n.z);
+    float b = n.x * n.y * a;
+    vec3 t = vec3(1.0f + s * n.x * n.x * a, s * b, -s * n.x);
+    vec3 bt = vec3(b, s + n.y * n.y * a, -n.y);
+    return mat3(t, bt, n);
+}
+
+// One sample of the GGX lobe about basis[2] (the normal) for view v: half vector h, reflected
+// light direction l and the pdf of l per solid angle, D(n·h)(n·h) / (4 v·h).
+struct GgxSample {
+    vec3 h;
+    vec3 l;
+    float NoL;  // may be ≤ 0: below the horizon, the caller skips it
+    float VoH;  // may be ≤ 0 likewise
+    float NoH;  // ≥ kMinDot
+    float pdf;
+};
+
+PBR_FN GgxSample ggxSample(uint i, uint count, float alpha, mat3 basis, vec3 v) {
+    GgxSample s;
+    s.h = basis * sampleGgxHalfVector(fibonacciPoint(i, count), alpha);
+    s.VoH = dot(v, s.h);
+    s.l = 2.0f * s.VoH * s.h - v;
+    s.NoL = dot(basis[2], s.l);
+    s.NoH = max(dot(basis[2], s.h), kMinDot);
+    s.pdf = D_GGX(s.NoH, alpha) * s.NoH / (4.0f * max(s.VoH, kMinDot));
+    return s;
+}
+
+// Filtered importance sampling: the mip of a cube with faceSize² texels on level 0 whose texel
+// solid angle matches the solid angle one of `count` samples of density `pdf` stands for (+1: the
+// bias Colbert & Křivánek recommend against under-filtering).
+PBR_FN float filteredLod(float pdf, uint count, float faceSize, float mipCount) {
+    float texelSolidAngle = 4.0f * kPi / (6.0f * faceSize * faceSize);
+    float sampleSolidAngle = 1.0f / (float(count) * pdf);
+    return clamp(0.5f * log2(sampleSolidAngle / texelSolidAngle) + 1.0f, 0.0f, mipCount - 1.0f);
+}
+
+PBR_END
+
+#endif
