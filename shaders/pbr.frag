@@ -144,7 +144,8 @@ void main() {
                                                     uint(frame.shading.y), frame.shading.z, frame.env.w, frame.env);
         if (frame.modes.w != 0) {
             vec3 kD = (vec3(1.0) - F_SchlickSG(f0, NoV)) * (1.0 - s.metallic);
-            iblDiffuse = kD * s.baseColor * shIrradiance(frame.sh, n) * frame.env.x;
+            // SH coefficients are in the environment's frame: rotate n the way the specular lookups do.
+            iblDiffuse = kD * s.baseColor * shIrradiance(frame.sh, environmentDirection(n, frame.env)) * frame.env.x;
         }
         iblDiffuse *= s.occlusion;
         iblSpecular *= s.occlusion;
