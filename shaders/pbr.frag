@@ -64,11 +64,16 @@ Surface readSurface() {
 
     vec3 n = normalize(inNormal);
     vec3 t = inTangent.xyz;
-    // Back faces of double-sided materials shade with the flipped normal.
-    if (!gl_FrontFacing) n = -n;
     s.tangent = length(t) > 0.0 ? normalize(t - n * dot(n, t)) : vec3(0.0);
+    vec3 b = cross(n, s.tangent) * (inTangent.w < 0.0 ? -1.0 : 1.0);
+    // A back face of a double-sided material is the same sheet seen from behind: its surface
+    // normals are the negated front ones, so the whole tangent frame flips (not only n).
+    if (!gl_FrontFacing) {
+        n = -n;
+        s.tangent = -s.tangent;
+        b = -b;
+    }
     if (hasTexture(kTexNormal) && material.texCoordB.z != 0 && length(t) > 0.0) {
-        vec3 b = cross(n, s.tangent) * (inTangent.w < 0.0 ? -1.0 : 1.0);
         vec3 tn = sampleSlot(kTexNormal, material.texCoordA.z).xyz * 2.0 - 1.0;
         tn.xy *= material.params.z;
         n = normalize(mat3(s.tangent, b, n) * tn);
