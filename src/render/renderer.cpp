@@ -91,7 +91,7 @@ shader::FrameUniforms frameUniforms(const LoadedScene& loaded, const CameraMatri
     u.cameraPos = glm::vec4(cam.position, 1.0f);
     const float rot = glm::radians(scene.environment.rotationDeg);
     u.env = {scene.environment.intensity, std::cos(rot), std::sin(rot), float(env.radiance.mipLevels)};
-    u.shading = {r.ambient, float(r.iblSamples), float(env.faceSize),
+    u.shading = {effectiveAmbient(r), float(r.iblSamples), float(env.faceSize),
                  env.prefiltered ? float(env.prefiltered->mipLevels) : 1.0f};
     int count = 0;
     for (const LightDesc& light : scene.lights)

@@ -10,6 +10,12 @@ glm::mat4 Transform::toMatrix() const {
            glm::scale(glm::mat4(1.0f), scale);
 }
 
+float effectiveAmbient(const RenderSettings& render) {
+    if (render.ambient) return *render.ambient;
+    const bool iblDiffuse = render.ibl != IblMode::Off && render.iblDiffuse;
+    return iblDiffuse ? 0.0f : kThesisAmbient;
+}
+
 Scene defaultScene() {
     Scene scene;
     ModelDesc grid;

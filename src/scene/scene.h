@@ -136,9 +136,18 @@ struct RenderSettings {
     DebugView view = DebugView::Final;
     BackgroundKind background = BackgroundKind::Environment;
     glm::vec4 backgroundColor{0.0f, 0.0f, 0.0f, 1.0f};  // linear, for BackgroundKind::Color
-    float ambient = 0.04f;  // constant × albedo × occlusion
+    // Constant ambient × albedo × occlusion; unset = automatic (effectiveAmbient).
+    std::optional<float> ambient;
     bool useGltfLights = true;
 };
+
+// The thesis's ambient constant: its stand-in for the diffuse light it did not integrate.
+constexpr float kThesisAmbient = 0.04f;
+
+// The ambient term in effect: the scene's value if it gives one, else 0 when image-based light
+// supplies diffuse light (adding more would create energy: a white furnace exceeds 1) and the
+// thesis's 0.04 when it does not (render.ibl "off" or render.iblDiffuse false, the thesis's setup).
+float effectiveAmbient(const RenderSettings& render);
 
 struct Scene {
     int version = 1;

@@ -159,7 +159,7 @@ json sceneToJson(const Scene& scene) {
     for (const LightDesc& l : scene.lights) j["lights"].push_back(lightToJson(l));
     j["gltfLights"] = scene.render.useGltfLights;
     j["environment"] = environmentToJson(scene.environment);
-    j["ambient"] = num(scene.render.ambient);
+    j["ambient"] = scene.render.ambient ? num(*scene.render.ambient) : json("auto");
     j["camera"] = cameraToJson(scene.camera);
     j["render"] = renderToJson(scene.render);
     j["output"] = json::array();

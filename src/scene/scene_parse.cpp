@@ -167,7 +167,14 @@ Scene parseScene(const json& doc, const fs::path& sourceFile, const SceneLoadOpt
     if (const json* l = r.get("lights")) scene.lights = parseLights(ctx, *l, r.at("lights"));
     if (const json* e = r.get("environment"))
         scene.environment = parseEnvironment(ctx, *e, r.at("environment"));
-    r.number("ambient", scene.render.ambient, kNonNegative);
+    if (const json* a = r.get("ambient")) {  // a number >= 0, or "auto" (the default)
+        if (a->is_string()) {
+            if (*a != "auto") ctx.diag.error(r.at("ambient"), "expected a number >= 0 or \"auto\", got \"" +
+                                                                  a->get<std::string>() + "\"");
+        } else if (auto x = readNumber(ctx.diag, *a, r.at("ambient"), kNonNegative)) {
+            scene.render.ambient = *x;
+        }
+    }
     r.boolean("gltfLights", scene.render.useGltfLights);
     if (const json* c = r.get("camera")) scene.camera = parseCamera(ctx, *c, r.at("camera"), scene.models);
     if (const json* s = r.get("render")) parseRender(ctx, *s, r.at("render"), scene.render);

@@ -13,27 +13,29 @@
 // over half vectors h with density p(h) = D(h)(n·h) (the f·(n·l)/pdf form: D cancels). So
 //   dielectric (F0 = 0.04): ρ = (1 − F(n·v)) + 0.04·A + B
 //   metal      (F0 = 1):    ρ = A + B
-// The test integrates A and B on the CPU with the C++ brdf.h functions — a 256 × 256 midpoint
-// rule over the GGX half-vector parameterisation (ξ ↦ sampleGgxHalfVector(ξ, α), a change of
-// variables, not the renderer's 16–1024-point Fibonacci set) — at 257 values of n·v in [0, 1].
-// Single scattering loses energy (G < 1: light masked once is not re-scattered), so ρ < 1, most
-// for rough metals at grazing angles; ρ itself is what the renderer should produce, not 1.
+// The test integrates A and B with its own code — the BRDF terms written out below from
+// docs/shading.md, not the shader's brdf.h — by a 256 × 256 midpoint rule over the GGX half-vector
+// measure (θ_h from the GGX CDF, a change of variables, not the renderer's 16–1024-point
+// Fibonacci set) at 257 values of n·v in [0, 1]. Single scattering loses energy (G < 1: light
+// masked once is not re-scattered), so ρ < 1, most for rough metals at grazing angles; ρ itself is
+// what the renderer should produce, not 1.
 //
 // n·v of a pixel: from the exact ray/sphere hit of the pixel centre. The mesh is a 128 × 64 UV
 // sphere (inscribed, so every covered pixel centre also hits the exact sphere), whose interpolated
-// normals and positions differ from the exact ones by ~1e-3, more near the silhouette; the lower
-// bound is therefore the minimum of ρ over n·v ± 0.05 (clamped to [0, 1]).
+// normals and positions differ from the exact ones by ~1e-3, more near the silhouette; the bounds
+// are therefore the minimum and maximum of ρ over n·v ± 0.05 (clamped to [0, 1]).
 //
-// Tolerances:
-// - ε = 2e-3 above 1: radiance texels and SH are exactly 1 in float (uniform cube, SH sum of 1536
-//   texels ≈ 1e-6 off), the prefiltered texel is Σ(n·l)/Σ(n·l) ≈ 1 ± 1e-6, the BRDF LUT is an
-//   RG32F average; what remains is sampling error near ρ ≈ 1 (smooth metal), where single
-//   importance samples f(n·l)/pdf exceed 1 at grazing angles. ρ itself never exceeds 0.9995.
+// The scene leaves render.ambient at its default: with image-based diffuse light the default
+// ambient must add nothing, or the furnace would create energy.
+//
+// Tolerances (each covers the error sources named, with the measured worst case in toleranceBelow
+// and toleranceAbove):
 // - below ρ: split-sum 0.01 at n·v ≥ 0.15, 0.03 below (its LUT: 1024 Fibonacci samples per
 //   texel, 128 texels in n·v and in roughness, bilinear); importance sampling with 256 samples
-//   0.03 at n·v ≥ 0.15, 0.05 below (see toleranceBelow for the measured errors and their causes).
-// Split-sum is run on a constant-1 panorama as well as on Uniform: with Uniform it currently hits
-// a renderer bug (skipped with the message below).
+//   0.03 at n·v ≥ 0.15, 0.05 below.
+// - above ρ: 0.01 (split-sum) and 0.02 (importance) — the same LUT and per-pixel sampling errors
+//   in the other direction — and never above 1 + 2e-3 (radiance 1 everywhere: a white furnace
+//   cannot brighten). A term too bright by 3% of the albedo or more fails.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -50,14 +52,11 @@
 
 #include "image/image_io.h"
 #include "render_test_util.h"
-#include "shared/brdf.h"
-#include "shared/ggx_sampling.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 using namespace pbr::test;
-namespace sh = pbr::shader;
 
 constexpr int kTable = 257;  // n·v = i / 256
 constexpr float kNoVWindow = 0.05f;
@@ -67,35 +66,45 @@ struct AlbedoTable {
     std::array<double, kTable> a{}, b{};
 };
 
-// A(n·v), B(n·v) for one roughness by a 256² midpoint rule over the GGX half-vector measure.
+// The BRDF terms of docs/shading.md, written out here rather than taken from brdf.h.
+double fresnelWeightDoc(double VoH) { return std::exp2((-5.55473 * VoH - 6.98316) * VoH); }  // Karis
+double smithG1(double NoX, double k) { return NoX / (NoX * (1.0 - k) + k); }                   // Schlick-GGX
+
+// A(n·v), B(n·v) for one roughness: ∫ F·D·G/(4(n·l)(n·v)) (n·l) dω = F0·A + B, integrated over
+// half vectors. With h distributed by D(h)(n·h) (θ_h from the GGX CDF, cos²θ_h = (1 − ξ)/(1 + (α² −
+// 1)ξ)) the integrand is F·G·(v·h)/((n·h)(n·v)).
 AlbedoTable integrateAlbedo(float roughness) {
     AlbedoTable t;
-    const float alpha = std::max(roughness * roughness, 1e-4f);  // importanceSampledSpecular's clamp
+    const double alpha = std::max(double(roughness) * roughness, 1e-4);  // the shader's clamp
+    const double a2 = alpha * alpha, k = alpha / 2.0;                      // IBL k = α/2
     constexpr int kN = 256;
-    std::vector<glm::vec3> halfVectors;
+    std::vector<glm::dvec3> halfVectors;
     halfVectors.reserve(kN * kN);
-    for (int j = 0; j < kN; ++j)
-        for (int i = 0; i < kN; ++i)
-            halfVectors.push_back(sh::sampleGgxHalfVector(glm::vec2((i + 0.5f) / kN, (j + 0.5f) / kN), alpha));
-    for (int k = 0; k < kTable; ++k) {
-        const float NoV = std::max(float(k) / float(kTable - 1), sh::kMinDot);
-        const glm::vec3 v(std::sqrt(std::max(0.0f, 1.0f - NoV * NoV)), 0.0f, NoV);
+    for (int j = 0; j < kN; ++j) {
+        const double xi = (j + 0.5) / kN;
+        const double cosTheta = std::sqrt((1.0 - xi) / (1.0 + (a2 - 1.0) * xi));
+        const double sinTheta = std::sqrt(std::max(0.0, 1.0 - cosTheta * cosTheta));
+        for (int i = 0; i < kN; ++i) {
+            const double phi = 2.0 * 3.14159265358979323846 * (i + 0.5) / kN;
+            halfVectors.emplace_back(sinTheta * std::cos(phi), sinTheta * std::sin(phi), cosTheta);
+        }
+    }
+    for (int n = 0; n < kTable; ++n) {
+        const double NoV = std::max(double(n) / double(kTable - 1), 1e-4);
+        const glm::dvec3 v(std::sqrt(std::max(0.0, 1.0 - NoV * NoV)), 0.0, NoV);
         double a = 0.0, b = 0.0;
-        for (const glm::vec3& h : halfVectors) {
-            const float VoH = glm::dot(v, h);
-            if (VoH <= 0.0f) continue;
-            const glm::vec3 l = 2.0f * VoH * h - v;
-            const float NoL = l.z;
-            if (NoL <= 0.0f) continue;
-            const float NoH = std::max(h.z, sh::kMinDot);
-            const float G = sh::G_Smith(NoL, NoV, sh::kIbl(alpha));
-            const double gvis = double(G) * VoH / (double(NoH) * NoV);
-            const double w = sh::fresnelWeight(VoH);
+        for (const glm::dvec3& h : halfVectors) {
+            const double VoH = glm::dot(v, h);
+            if (VoH <= 0.0) continue;
+            const double NoL = 2.0 * VoH * h.z - v.z;
+            if (NoL <= 0.0) continue;
+            const double gvis = smithG1(NoL, k) * smithG1(NoV, k) * VoH / (h.z * NoV);
+            const double w = fresnelWeightDoc(VoH);
             a += (1.0 - w) * gvis;
             b += w * gvis;
         }
-        t.a[k] = a / (kN * kN);
-        t.b[k] = b / (kN * kN);
+        t.a[n] = a / (kN * kN);
+        t.b[n] = b / (kN * kN);
     }
     return t;
 }
@@ -111,10 +120,10 @@ const AlbedoTable& albedoTable(float roughness) {
 
 // ρ(n·v) of a white material with this metallic (0 or 1) at table entry k.
 double albedoAt(const AlbedoTable& t, float metallic, int k) {
-    const float NoV = std::max(float(k) / float(kTable - 1), sh::kMinDot);
+    const double NoV = std::max(double(k) / double(kTable - 1), 1e-4);
     const double f0 = metallic > 0.5f ? 1.0 : 0.04;
     const double specular = f0 * t.a[k] + t.b[k];
-    const double diffuse = metallic > 0.5f ? 0.0 : 1.0 - sh::F_SchlickSG(glm::vec3(0.04f), NoV).x;
+    const double diffuse = metallic > 0.5f ? 0.0 : (1.0 - f0) * (1.0 - fresnelWeightDoc(NoV));
     return diffuse + specular;
 }
 
@@ -125,13 +134,15 @@ double albedo(const AlbedoTable& t, float metallic, float NoV) {
     return (1.0 - f) * albedoAt(t, metallic, k) + f * albedoAt(t, metallic, k + 1);
 }
 
-// min ρ over [NoV − window, NoV + window].
-double albedoMinNear(const AlbedoTable& t, float metallic, float NoV) {
+// min and max of ρ over [NoV − window, NoV + window].
+std::pair<double, double> albedoRangeNear(const AlbedoTable& t, float metallic, float NoV) {
     const float lo = std::max(0.0f, NoV - kNoVWindow), hi = std::min(1.0f, NoV + kNoVWindow);
-    double m = std::min(albedo(t, metallic, lo), albedo(t, metallic, hi));
-    for (int k = int(std::ceil(lo * (kTable - 1))); k <= int(std::floor(hi * (kTable - 1))); ++k)
-        m = std::min(m, albedoAt(t, metallic, k));
-    return m;
+    double mn = std::min(albedo(t, metallic, lo), albedo(t, metallic, hi)), mx = std::max(albedo(t, metallic, lo), albedo(t, metallic, hi));
+    for (int k = int(std::ceil(lo * (kTable - 1))); k <= int(std::floor(hi * (kTable - 1))); ++k) {
+        mn = std::min(mn, albedoAt(t, metallic, k));
+        mx = std::max(mx, albedoAt(t, metallic, k));
+    }
+    return {mn, mx};
 }
 
 struct FurnaceCase {
@@ -176,7 +187,7 @@ pbr::Scene furnaceScene(const FurnaceCase& c, pbr::BackgroundKind background) {
         scene.environment.color = glm::vec3(1.0f);
     }
     scene.lights.clear();
-    scene.render.ambient = 0.0f;
+    scene.render.ambient.reset();  // the default: automatic
     scene.render.msaa = 1;
     scene.render.ibl = c.mode;
     scene.render.iblSamples = 256;
@@ -205,9 +216,12 @@ float toleranceBelow(pbr::IblMode mode, float NoV) {
     return NoV >= 0.15f ? 0.03f : 0.05f;
 }
 
+// How far above ρ (the maximum over the n·v window) a pixel may rise: the same estimator errors.
+float toleranceAbove(pbr::IblMode mode) { return mode == pbr::IblMode::SplitSum ? 0.01f : 0.02f; }
+
 class IblFurnace : public ::testing::TestWithParam<FurnaceCase> {};
 
-TEST_P(IblFurnace, EveryPixelBetweenSingleScatteringAlbedoAndOne) {
+TEST_P(IblFurnace, EveryPixelWithinItsSingleScatteringAlbedo) {
     const FurnaceCase c = GetParam();
     const AlbedoTable& table = albedoTable(c.roughness);
 
@@ -215,7 +229,7 @@ TEST_P(IblFurnace, EveryPixelBetweenSingleScatteringAlbedoAndOne) {
     const pbr::Image image = render(scene);
     const pbr::CameraMatrices cam = cameraOf(scene, image.width, image.height);
 
-    int covered = 0, belowBound = 0, aboveOne = 0;
+    int covered = 0, belowBound = 0, aboveBound = 0, aboveOne = 0;
     float maxValue = 0.0f, minMargin = INFINITY, worstNoV = 0.0f, worstValue = 0.0f;
     double worstBound = 0.0, maxRho = 0.0;
     double under = 0.0, over = 0.0, underGrazing = 0.0;  // max ρ(n·v) − value, value − ρ(n·v)
@@ -228,7 +242,9 @@ TEST_P(IblFurnace, EveryPixelBetweenSingleScatteringAlbedoAndOne) {
             const std::optional<glm::vec3> hit = sphereHit(cam, x, y, image.width, image.height);
             float NoV = 0.0f;
             if (hit) NoV = std::max(0.0f, glm::dot(glm::normalize(*hit), glm::normalize(cam.position - *hit)));
-            const double bound = albedoMinNear(table, c.metallic, NoV) - toleranceBelow(c.mode, NoV);
+            const auto [rhoLo, rhoHi] = albedoRangeNear(table, c.metallic, NoV);
+            const double bound = rhoLo - toleranceBelow(c.mode, NoV);
+            const double upper = rhoHi + toleranceAbove(c.mode);
             const double rho = albedo(table, c.metallic, NoV);
             maxRho = std::max(maxRho, rho);
             (NoV >= 0.15f ? under : underGrazing) = std::max(NoV >= 0.15f ? under : underGrazing, rho - p.r);
@@ -249,6 +265,10 @@ TEST_P(IblFurnace, EveryPixelBetweenSingleScatteringAlbedoAndOne) {
                     worstValue = value;
                     worstBound = bound;
                 }
+                if (!(value <= upper) && ++aboveBound <= 5)
+                    ADD_FAILURE() << "pixel " << x << "," << y << " ch " << ch << " = " << value << " > bound "
+                                  << upper << " (ρ(n·v = " << NoV << ") = " << albedo(table, c.metallic, NoV)
+                                  << ", tol " << toleranceAbove(c.mode) << ")";
                 if (!(value >= bound)) {
                     if (++belowBound <= 5)
                         ADD_FAILURE() << "pixel " << x << "," << y << " ch " << ch << " = " << value
@@ -263,6 +283,7 @@ TEST_P(IblFurnace, EveryPixelBetweenSingleScatteringAlbedoAndOne) {
                 caseName(c).c_str(), maxValue, maxRho, under, underGrazing, over, worstPixel.x, worstPixel.y,
                 worstNoV, worstValue, worstBound);
     EXPECT_EQ(aboveOne, 0);
+    EXPECT_EQ(aboveBound, 0);
     EXPECT_EQ(belowBound, 0);
     EXPECT_LE(maxRho, 1.0 + 1e-5) << "the CPU albedo itself exceeds 1";
     EXPECT_GT(covered, 1000);

@@ -43,6 +43,7 @@ const std::vector<BadScene> kBadScenes = {
     {"top_typo", v1(R"("modles": [])"), {}, ":/modles", "did you mean 'models'?"},
     {"models_object", v1(R"("models": {})"), {}, ":/models", "expected an array of models"},
     {"ambient_negative", v1(R"("ambient": -1)"), {}, ":/ambient", "must be >= 0"},
+    {"ambient_word", v1(R"("ambient": "some")"), {}, ":/ambient", "expected a number >= 0 or \"auto\", got \"some\""},
     {"output_jpg", v1(R"("output": "out.jpg")"), {}, ":/output", "unsupported extension"},
     // Models.
     {"model_without_source", v1(R"("models": [{"visible": true}])"), {}, ":/models/0",

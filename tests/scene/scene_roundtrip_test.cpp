@@ -89,6 +89,23 @@ TEST(SceneRoundTrip, DefaultSceneSurvivesDumpAndParse) {
     test::expectSameScene(def, back);
 }
 
+// "auto" (the default) is 0 with image-based diffuse light, the thesis's 0.04 without; a number
+// is used in every mode.
+TEST(SceneRoundTrip, AmbientIsAutomaticUnlessGiven) {
+    const Scene automatic = parseScene(json::parse(R"({"version": 1, "ambient": "auto"})"), {}, {});
+    EXPECT_FALSE(automatic.render.ambient.has_value());
+    EXPECT_EQ(effectiveAmbient(automatic.render), 0.0f);
+    RenderSettings noDiffuse = automatic.render;
+    noDiffuse.iblDiffuse = false;
+    EXPECT_EQ(effectiveAmbient(noDiffuse), 0.04f);
+    RenderSettings noIbl = automatic.render;
+    noIbl.ibl = IblMode::Off;
+    EXPECT_EQ(effectiveAmbient(noIbl), 0.04f);
+    const Scene given = parseScene(json::parse(R"({"version": 1, "ambient": 0.1})"), {}, {});
+    EXPECT_EQ(effectiveAmbient(given.render), 0.1f);
+    EXPECT_EQ(sceneToJson(given)["ambient"].dump(), "0.1") << "floats are written in their shortest form";
+}
+
 TEST(SceneRoundTrip, DefaultsAreFilledIn) {
     const Scene s = parseScene(json::parse(R"({"version": 1})"), {}, {});
     const json j = sceneToJson(s);
@@ -100,7 +117,7 @@ TEST(SceneRoundTrip, DefaultsAreFilledIn) {
     EXPECT_EQ(j["render"]["tonemap"], "neutral");
     EXPECT_EQ(j["render"]["view"], "final");
     EXPECT_EQ(j["render"]["background"], "environment");
-    EXPECT_EQ(j["ambient"].dump(), "0.04") << "floats are written in their shortest form";
+    EXPECT_EQ(j["ambient"], "auto");
     EXPECT_EQ(j["gltfLights"], true);
     EXPECT_EQ(j["environment"]["type"], "studio");
     EXPECT_EQ(j["camera"]["fov"], 45.0);
