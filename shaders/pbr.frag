@@ -15,6 +15,7 @@ layout(set = 0, binding = kBindingFrameUniforms) uniform Frame { FrameUniforms f
 layout(set = 0, binding = kBindingEnvironment) uniform samplerCube environmentMap;
 layout(set = 0, binding = kBindingPrefiltered) uniform samplerCube prefilteredMap;
 layout(set = 0, binding = kBindingBrdfLut) uniform sampler2D brdfLut;
+layout(std430, set = 0, binding = kBindingLights) readonly buffer Lights { GpuLight lights[]; };
 layout(set = 1, binding = kBindingMaterialUniforms) uniform Material { MaterialUniforms material; };
 layout(set = 1, binding = kBindingMaterialTextures) uniform sampler2D textures[kTextureSlotCount];
 
@@ -127,7 +128,7 @@ void main() {
     float firstD = 0.0, firstG = 0.0;
     for (int i = 0; i < frame.modes.z; ++i) {
         vec3 l;
-        vec3 radiance = incidentLight(frame.lights[i], inWorldPos, l);
+        vec3 radiance = incidentLight(lights[i], inWorldPos, l);
         float NoL = dot(n, l);
         if (NoL <= 0.0) continue;
         vec3 h = normalize(l + v);

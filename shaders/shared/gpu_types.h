@@ -13,6 +13,7 @@ PBR_CONST int kBindingFrameUniforms = 0;
 PBR_CONST int kBindingEnvironment = 1;   // radiance cube with mips
 PBR_CONST int kBindingPrefiltered = 2;   // split-sum specular cube
 PBR_CONST int kBindingBrdfLut = 3;       // split-sum (A, B) table
+PBR_CONST int kBindingLights = 4;        // storage buffer of GpuLight, FrameUniforms.modes.z of them
 PBR_CONST int kBindingMaterialUniforms = 0;
 PBR_CONST int kBindingMaterialTextures = 1;  // array of kTextureSlotCount
 PBR_CONST int kTextureSlotCount = 5;
@@ -20,7 +21,8 @@ PBR_CONST int kTextureSlotCount = 5;
 PBR_CONST int kBindingPrefilterSource = 0;
 PBR_CONST int kBindingPrefilterTarget = 1;
 
-PBR_CONST int kMaxLights = 16;
+// Lights per frame (a storage buffer: scene lights plus glTF lights); more is an input error.
+PBR_CONST int kMaxLights = 4096;
 
 // Light kinds and attenuation models.
 PBR_CONST int kLightPoint = 0;
@@ -46,7 +48,6 @@ struct FrameUniforms {
     vec4 background;    // linear RGBA for a colour background
     vec4 depthRange;    // x near, y far (depth view)
     vec4 sh[9];         // irradiance SH, pre-convolved: E(n)/π = Σ sh[i] Y_i(n)
-    GpuLight lights[kMaxLights];
 };
 
 PBR_CONST int kAlphaOpaque = 0;

@@ -15,6 +15,7 @@ struct Bindings {
     static constexpr uint32_t kEnvironment = shader::kBindingEnvironment;
     static constexpr uint32_t kPrefiltered = shader::kBindingPrefiltered;
     static constexpr uint32_t kBrdfLut = shader::kBindingBrdfLut;
+    static constexpr uint32_t kLights = shader::kBindingLights;
     static constexpr uint32_t kMaterialUniforms = shader::kBindingMaterialUniforms;  // set 1
     static constexpr uint32_t kMaterialTextures = shader::kBindingMaterialTextures;
     static constexpr uint32_t kTextureSlots = shader::kTextureSlotCount;

@@ -14,12 +14,13 @@
 #include "render/gpu_scene.h"
 #include "render/pipelines.h"
 #include "scene/camera.h"
+#include "scene/frame_lights.h"
 #include "shared/gpu_types.h"
 
 namespace pbr {
 
-static_assert(sizeof(shader::FrameUniforms) == 2 * 64 + 6 * 16 + 9 * 16 + 64 * shader::kMaxLights,
-              "std140 layout of FrameUniforms");
+static_assert(sizeof(shader::FrameUniforms) == 2 * 64 + 6 * 16 + 9 * 16, "std140 layout of FrameUniforms");
+static_assert(sizeof(shader::GpuLight) == 64, "std430 layout of GpuLight");
 
 struct Renderer::Impl {
     Impl(const GpuOptions& options, const std::filesystem::path& cacheDir) : ctx(options), defaults(ctx) {
@@ -52,37 +53,14 @@ struct Renderer::Impl {
     std::optional<GpuEnvironment> environment;  // the last one, reused while unchanged
     std::optional<FrameTargets> targets;
     gpu::Buffer frameUniforms;
+    gpu::Buffer lightBuffer;  // grows to the largest light list seen
     vk::raii::DescriptorPool framePool = nullptr;
 };
 
 namespace {
 
-shader::GpuLight toGpu(const LightDesc& light) {
-    shader::GpuLight g{};
-    const int kind = light.type == LightType::Directional ? shader::kLightDirectional
-                     : light.type == LightType::Spot ? shader::kLightSpot : shader::kLightPoint;
-    g.positionType = glm::vec4(light.position, float(kind));
-    g.directionRange = glm::vec4(light.direction, 0.0f);
-    g.colorR0 = glm::vec4(light.color * light.intensity, light.r0);
-    g.cone = {std::cos(glm::radians(light.innerConeDeg)), std::cos(glm::radians(light.outerConeDeg)),
-              float(shader::kFalloffThesis), 0.0f};
-    return g;
-}
-
-// KHR_lights_punctual lights use the physical 1/r² falloff with the extension's range window.
-shader::GpuLight toGpu(const PunctualLight& light, const glm::mat4& transform) {
-    shader::GpuLight g{};
-    const int kind = light.type == LightType::Directional ? shader::kLightDirectional
-                     : light.type == LightType::Spot ? shader::kLightSpot : shader::kLightPoint;
-    g.positionType = glm::vec4(glm::vec3(transform * glm::vec4(light.position, 1.0f)), float(kind));
-    g.directionRange = glm::vec4(glm::normalize(glm::mat3(transform) * light.direction), light.range);
-    g.colorR0 = glm::vec4(light.color * light.intensity, 1.0f);
-    g.cone = {std::cos(light.innerConeAngle), std::cos(light.outerConeAngle), float(shader::kFalloffKhr), 0.0f};
-    return g;
-}
-
 shader::FrameUniforms frameUniforms(const LoadedScene& loaded, const CameraMatrices& cam,
-                                    const GpuEnvironment& env) {
+                                    const GpuEnvironment& env, int lightCount) {
     const Scene& scene = loaded.scene;
     const RenderSettings& r = scene.render;
     shader::FrameUniforms u{};
@@ -93,14 +71,7 @@ shader::FrameUniforms frameUniforms(const LoadedScene& loaded, const CameraMatri
     u.env = {scene.environment.intensity, std::cos(rot), std::sin(rot), float(env.radiance.mipLevels)};
     u.shading = {effectiveAmbient(r), float(r.iblSamples), float(env.faceSize),
                  env.prefiltered ? float(env.prefiltered->mipLevels) : 1.0f};
-    int count = 0;
-    for (const LightDesc& light : scene.lights)
-        if (light.enabled && count < shader::kMaxLights) u.lights[count++] = toGpu(light);
-    if (r.useGltfLights)
-        for (const PlacedModel& placed : loaded.models)
-            for (const PunctualLight& light : placed.model.lights)
-                if (count < shader::kMaxLights) u.lights[count++] = toGpu(light, placed.transform);
-    u.modes = {int(r.ibl), int(r.view), count, r.iblDiffuse ? 1 : 0};
+    u.modes = {int(r.ibl), int(r.view), lightCount, r.iblDiffuse ? 1 : 0};
     u.background = r.backgroundColor;
     u.depthRange = {cam.nearPlane, cam.farPlane, 0.0f, 0.0f};
     for (int i = 0; i < 9; ++i) u.sh[i] = env.sh[i];
@@ -166,11 +137,18 @@ std::vector<Image> Renderer::renderViews(const LoadedScene& loaded, std::span<co
         s.targets.emplace(s.ctx, extent, samples);
     }
     const CameraMatrices cam = computeCamera(loaded, float(r.width) / float(r.height));
-    const shader::FrameUniforms uniforms = frameUniforms(loaded, cam, env);
+    const std::vector<shader::GpuLight> lights = frameLights(loaded);
+    const shader::FrameUniforms uniforms = frameUniforms(loaded, cam, env, int(lights.size()));
+    // At least one element: a storage buffer binding may not be empty.
+    const vk::DeviceSize lightBytes = std::max<size_t>(lights.size(), 1) * sizeof(shader::GpuLight);
+    if (s.lightBuffer.size < lightBytes)
+        s.lightBuffer = gpu::createHostBuffer(s.ctx, lightBytes, vk::BufferUsageFlagBits::eStorageBuffer);
+    if (!lights.empty()) std::memcpy(s.lightBuffer.mapped, lights.data(), lights.size() * sizeof(shader::GpuLight));
 
     if (!*s.framePool) {
         const std::array sizes = {vk::DescriptorPoolSize{vk::DescriptorType::eUniformBuffer, 1},
-                                  vk::DescriptorPoolSize{vk::DescriptorType::eCombinedImageSampler, 3}};
+                                  vk::DescriptorPoolSize{vk::DescriptorType::eCombinedImageSampler, 3},
+                                  vk::DescriptorPoolSize{vk::DescriptorType::eStorageBuffer, 1}};
         s.framePool = s.ctx.device().createDescriptorPool({.flags = vk::DescriptorPoolCreateFlagBits::eFreeDescriptorSet,
                                                            .maxSets = 1,
                                                            .poolSizeCount = uint32_t(sizes.size()),
@@ -181,6 +159,7 @@ std::vector<Image> Renderer::renderViews(const LoadedScene& loaded, std::span<co
                                                         .descriptorSetCount = 1,
                                                         .pSetLayouts = &*pipes.frameLayout});
     const vk::DescriptorBufferInfo uboInfo{.buffer = *s.frameUniforms.buffer, .range = sizeof(shader::FrameUniforms)};
+    const vk::DescriptorBufferInfo lightInfo{.buffer = *s.lightBuffer.buffer, .range = lightBytes};
     const vk::DescriptorImageInfo envInfo{.sampler = *env.sampler,
                                           .imageView = *env.radiance.view,
                                           .imageLayout = vk::ImageLayout::eShaderReadOnlyOptimal};
@@ -199,7 +178,9 @@ std::vector<Image> Renderer::renderViews(const LoadedScene& loaded, std::span<co
          vk::WriteDescriptorSet{.dstSet = *frameSets[0], .dstBinding = Bindings::kPrefiltered, .descriptorCount = 1,
                                 .descriptorType = vk::DescriptorType::eCombinedImageSampler, .pImageInfo = &prefilteredInfo},
          vk::WriteDescriptorSet{.dstSet = *frameSets[0], .dstBinding = Bindings::kBrdfLut, .descriptorCount = 1,
-                                .descriptorType = vk::DescriptorType::eCombinedImageSampler, .pImageInfo = &lutInfo}},
+                                .descriptorType = vk::DescriptorType::eCombinedImageSampler, .pImageInfo = &lutInfo},
+         vk::WriteDescriptorSet{.dstSet = *frameSets[0], .dstBinding = Bindings::kLights, .descriptorCount = 1,
+                                .descriptorType = vk::DescriptorType::eStorageBuffer, .pBufferInfo = &lightInfo}},
         {});
     uploadTimer.stop();
 

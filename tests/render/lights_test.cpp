@@ -56,6 +56,25 @@ TEST(Lights, DisabledLightsGiveABlackSphere) {
     EXPECT_EQ(maxRgb(dark), 0.0f);
 }
 
+// Every light counts, not only the first 16: sixteen lights behind the sphere, and a 17th (and a
+// 40th) in front, which alone light the side the camera sees.
+TEST(Lights, LightsBeyondTheSixteenthShine) {
+    pbr::Scene scene = darkSphereScene();
+    for (int i = 0; i < 16; ++i) scene.lights.push_back(pointLight({float(i % 4) - 1.5f, float(i / 4) - 1.5f, -6.0f}));
+    scene.lights.push_back(pointLight({0.0f, 0.0f, 6.0f}, 1.0f, 5.0f));
+    const float front = centrePixel(render(scene)).r;
+
+    pbr::Scene only = darkSphereScene();
+    only.lights = {pointLight({0.0f, 0.0f, 6.0f}, 1.0f, 5.0f)};
+    const float expected = centrePixel(render(only)).r;
+    EXPECT_GT(expected, 0.1f);
+    EXPECT_NEAR(front, expected, 1e-5f * expected) << "light 17 was dropped";
+
+    while (scene.lights.size() < 40) scene.lights.push_back(pointLight({0.0f, 0.0f, -6.0f}));
+    scene.lights.push_back(pointLight({0.0f, 0.0f, 6.0f}, 1.0f, 5.0f));  // the 41st, in front too
+    EXPECT_NEAR(centrePixel(render(scene)).r, 2.0f * expected, 1e-5f * expected) << "light 41 was dropped";
+}
+
 TEST(Lights, DirectionalLightDoesNotFallOffWithDistance) {
     pbr::Scene scene = darkSphereScene();
     pbr::LightDesc sun;
