@@ -104,9 +104,16 @@ vec3 incidentLight(GpuLight light, vec3 p, out vec3 l) {
     }
     if (kind == kLightSpot) {
         float cd = dot(normalize(light.directionRange.xyz), -l);
-        // smoothstep is undefined for equal edges: a hard-edged spot (inner = outer) uses step.
-        attenuation *= light.cone.x > light.cone.y ? smoothstep(light.cone.y, light.cone.x, cd)
-                                                   : step(light.cone.y, cd);
+        float cone;
+        if (light.cone.x <= light.cone.y) {
+            cone = step(light.cone.y, cd);  // inner = outer: a hard edge (both ramps divide by 0)
+        } else if (int(light.cone.z) == kFalloffKhr) {
+            float t = clamp((cd - light.cone.y) / (light.cone.x - light.cone.y), 0.0, 1.0);
+            cone = t * t;  // KHR_lights_punctual: the squared linear ramp
+        } else {
+            cone = smoothstep(light.cone.y, light.cone.x, cd);  // scene spots (docs/shading.md)
+        }
+        attenuation *= cone;
     }
     return light.colorR0.rgb * attenuation;
 }

@@ -232,6 +232,35 @@ TEST(Lights, GltfLightsAreUsedOnlyWhenEnabled) {
     EXPECT_EQ(maxRgb(off), 0.0f) << "gltfLights false must ignore the file's lights";
 }
 
+// KHR_lights_punctual's spot falloff is the squared linear ramp of cos θ between the cones
+// (the extension's reference code: t = saturate((cos θ − cos outer)/(cos inner − cos outer)), t²).
+// A spot 2 units in front of the sphere, turned by θ about +Y, lights the centre point (0, 0, 1) at
+// θ off its axis; against θ = 0 (fully inside) only the cone factor changes.
+TEST(Lights, GltfSpotFalloffIsTheSquaredLinearRamp) {
+    auto spotGltf = [](float turn) {
+        const std::string q = "[0," + std::to_string(std::sin(turn / 2)) + ",0," + std::to_string(std::cos(turn / 2)) + "]";
+        return writeFile(testDir(), "spot.gltf",
+                         R"({"asset":{"version":"2.0"},"extensionsUsed":["KHR_lights_punctual"],
+                             "extensions":{"KHR_lights_punctual":{"lights":[{"type":"spot","intensity":8,
+                               "spot":{"innerConeAngle":0.1,"outerConeAngle":0.3}}]}},
+                             "nodes":[{"translation":[0,0,3],"rotation":)" + q + R"(,
+                                       "extensions":{"KHR_lights_punctual":{"light":0}}}],
+                             "scenes":[{"nodes":[0]}],"scene":0})");
+    };
+    auto centreFor = [&](float turn) {
+        pbr::Scene scene = darkSphereScene();
+        scene.models.push_back(gltfModel(spotGltf(turn)));
+        return centrePixel(render(scene)).r;
+    };
+    const float full = centreFor(0.0f);
+    EXPECT_NEAR(full, headOnRadiance(2.0f), 0.01f * headOnRadiance(2.0f));
+    for (float turn : {0.15f, 0.2f, 0.27f}) {
+        const double t = (std::cos(double(turn)) - std::cos(0.3)) / (std::cos(0.1) - std::cos(0.3));
+        EXPECT_NEAR(centreFor(turn) / full, t * t, 2e-3) << "θ = " << turn << " rad";
+    }
+    EXPECT_EQ(centreFor(0.31f), 0.0f) << "outside the outer cone";
+}
+
 // docs/scene-format.md: "visible: false keeps the model (e.g. for its camera or lights) but does
 // not draw it".
 TEST(Lights, GltfLightsOfAnInvisibleModelStillShine) {
