@@ -12,8 +12,13 @@
 PBR_BEGIN
 
 // Golden-ratio / Fibonacci low-discrepancy point i of n in [0,1)² (Martin Roberts), as the thesis.
+// x = (i + 1)·φ mod 1 in 32-bit fixed point: unsigned multiplication wraps modulo 2^32 exactly, so
+// x keeps full precision at any i (a float product quantises it above ~32k samples).
+// φ·2^32 = 2654435769.49723: the integer part multiplies, the 0.49723 ulps per step are added.
 PBR_FN vec2 fibonacciPoint(uint i, uint n) {
-    return vec2(fract(float(i + 1u) * 0.618033988749895f), (float(i) + 0.5f) / float(n));
+    uint k = i + 1u;
+    uint fixedPoint = k * 2654435769u + uint(float(k) * 0.49723f);
+    return vec2(float(fixedPoint >> 8u) * 5.9604645e-8f, (float(i) + 0.5f) / float(n));  // top 24 bits / 2^24
 }
 
 // GGX importance sample: a half vector around +Z (tangent space) with pdf D(h)(n·h).

@@ -2,6 +2,7 @@
 // against its pdf D(h)(n·h), and the orthonormal basis.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -35,6 +36,30 @@ TEST(Fibonacci, XIsEquidistributed) {
     int bins[16] = {};
     for (uint i = 0; i < n; ++i) ++bins[int(fibonacciPoint(i, n).x * 16.0f)];
     for (int b : bins) EXPECT_NEAR(b, n / 16, 3) << "golden-ratio sequence has tiny discrepancy";
+}
+
+// render.samples allows 65536: the azimuths must stay distinct and evenly spread at that count.
+// For {(i + 1)φ} the three-distance theorem bounds the gaps between sorted points to within a small
+// factor of 1/n (measured in double precision: 0.38/n … 1.62/n at these n); float rounding of
+// (i + 1)·φ above ~32k quantises x to multiples of 2^-9 and collapses gaps to 0.
+TEST(Fibonacci, AzimuthsStayDistinctUpToTheSampleLimit) {
+    for (uint n : {1024u, 65536u}) {
+        std::vector<double> x;
+        for (uint i = 0; i < n; ++i) x.push_back(fibonacciPoint(i, n).x);
+        std::sort(x.begin(), x.end());
+        double minGap = 1.0 + x.front() - x.back(), maxGap = minGap;
+        for (size_t i = 1; i < x.size(); ++i) {
+            minGap = std::min(minGap, x[i] - x[i - 1]);
+            maxGap = std::max(maxGap, x[i] - x[i - 1]);
+        }
+        EXPECT_GT(minGap * n, 0.3) << n << " points";
+        EXPECT_LT(maxGap * n, 2.0) << n << " points";
+        // And each point is (i + 1)φ mod 1 to well within a gap.
+        for (uint i = 0; i < n; i += 997) {
+            const double exact = std::fmod((i + 1.0) * 0.6180339887498948482, 1.0);
+            EXPECT_NEAR(fibonacciPoint(i, n).x, exact, 1e-5) << "point " << i << " of " << n;
+        }
+    }
 }
 
 // Probability that cos θ_h falls in [c0, c1) under pdf D(h)(n·h): 2π ∫ D(μ) μ dμ, midpoint rule.
