@@ -13,7 +13,7 @@
 // over half vectors h with density p(h) = D(h)(n·h) (the f·(n·l)/pdf form: D cancels). So
 //   dielectric (F0 = 0.04): ρ = (1 − F(n·v)) + 0.04·A + B
 //   metal      (F0 = 1):    ρ = A + B
-// The test integrates A and B with its own code — the BRDF terms written out below from
+// The test integrates A and B with its own code — tests/reference/reference_brdf.h, written from
 // docs/shading.md, not the shader's brdf.h — by a 256 × 256 midpoint rule over the GGX half-vector
 // measure (θ_h from the GGX CDF, a change of variables, not the renderer's 16–1024-point
 // Fibonacci set) at 257 values of n·v in [0, 1]. Single scattering loses energy (G < 1: light
@@ -51,6 +51,7 @@
 #include <utility>
 
 #include "image/image_io.h"
+#include "reference/reference_brdf.h"
 #include "render_test_util.h"
 
 namespace {
@@ -66,45 +67,13 @@ struct AlbedoTable {
     std::array<double, kTable> a{}, b{};
 };
 
-// The BRDF terms of docs/shading.md, written out here rather than taken from brdf.h.
-double fresnelWeightDoc(double VoH) { return std::exp2((-5.55473 * VoH - 6.98316) * VoH); }  // Karis
-double smithG1(double NoX, double k) { return NoX / (NoX * (1.0 - k) + k); }                   // Schlick-GGX
-
-// A(n·v), B(n·v) for one roughness: ∫ F·D·G/(4(n·l)(n·v)) (n·l) dω = F0·A + B, integrated over
-// half vectors. With h distributed by D(h)(n·h) (θ_h from the GGX CDF, cos²θ_h = (1 − ξ)/(1 + (α² −
-// 1)ξ)) the integrand is F·G·(v·h)/((n·h)(n·v)).
+// A(n·v), B(n·v) for one roughness from the test oracle (tests/reference/reference_brdf.h).
 AlbedoTable integrateAlbedo(float roughness) {
     AlbedoTable t;
-    const double alpha = std::max(double(roughness) * roughness, 1e-4);  // the shader's clamp
-    const double a2 = alpha * alpha, k = alpha / 2.0;                      // IBL k = α/2
-    constexpr int kN = 256;
-    std::vector<glm::dvec3> halfVectors;
-    halfVectors.reserve(kN * kN);
-    for (int j = 0; j < kN; ++j) {
-        const double xi = (j + 0.5) / kN;
-        const double cosTheta = std::sqrt((1.0 - xi) / (1.0 + (a2 - 1.0) * xi));
-        const double sinTheta = std::sqrt(std::max(0.0, 1.0 - cosTheta * cosTheta));
-        for (int i = 0; i < kN; ++i) {
-            const double phi = 2.0 * 3.14159265358979323846 * (i + 0.5) / kN;
-            halfVectors.emplace_back(sinTheta * std::cos(phi), sinTheta * std::sin(phi), cosTheta);
-        }
-    }
     for (int n = 0; n < kTable; ++n) {
-        const double NoV = std::max(double(n) / double(kTable - 1), 1e-4);
-        const glm::dvec3 v(std::sqrt(std::max(0.0, 1.0 - NoV * NoV)), 0.0, NoV);
-        double a = 0.0, b = 0.0;
-        for (const glm::dvec3& h : halfVectors) {
-            const double VoH = glm::dot(v, h);
-            if (VoH <= 0.0) continue;
-            const double NoL = 2.0 * VoH * h.z - v.z;
-            if (NoL <= 0.0) continue;
-            const double gvis = smithG1(NoL, k) * smithG1(NoV, k) * VoH / (h.z * NoV);
-            const double w = fresnelWeightDoc(VoH);
-            a += (1.0 - w) * gvis;
-            b += w * gvis;
-        }
-        t.a[n] = a / (kN * kN);
-        t.b[n] = b / (kN * kN);
+        const pbr::reference::SpecularAlbedo ab = pbr::reference::specularAlbedo(double(n) / (kTable - 1), roughness);
+        t.a[n] = ab.a;
+        t.b[n] = ab.b;
     }
     return t;
 }
@@ -123,7 +92,7 @@ double albedoAt(const AlbedoTable& t, float metallic, int k) {
     const double NoV = std::max(double(k) / double(kTable - 1), 1e-4);
     const double f0 = metallic > 0.5f ? 1.0 : 0.04;
     const double specular = f0 * t.a[k] + t.b[k];
-    const double diffuse = metallic > 0.5f ? 0.0 : (1.0 - f0) * (1.0 - fresnelWeightDoc(NoV));
+    const double diffuse = metallic > 0.5f ? 0.0 : (1.0 - f0) * (1.0 - pbr::reference::fresnelWeight(NoV));
     return diffuse + specular;
 }
 

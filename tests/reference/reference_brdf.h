@@ -1,0 +1,87 @@
+// Test oracles for pbrender's BRDF, written from the formulas in docs/shading.md in double
+// precision and NOT from shaders/shared/brdf.h, so an error in the shader's code is not mirrored
+// here. Header-only; used by the shading and render tests.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+namespace pbr::reference {
+
+inline constexpr double kPi = 3.14159265358979323846;
+
+// Schlick's (1 − x)⁵ in Karis's spherical-Gaussian form (thesis eq. 2.9).
+inline double fresnelWeight(double VoH) { return std::exp2((-5.55473 * VoH - 6.98316) * VoH); }
+inline double fresnel(double f0, double VoH) { return f0 + (1.0 - f0) * fresnelWeight(VoH); }
+
+// GGX / Trowbridge-Reitz with α = roughness² (thesis eq. 2.11).
+inline double ggx(double NoH, double alpha) {
+    const double a2 = alpha * alpha, d = NoH * NoH * (a2 - 1.0) + 1.0;
+    return a2 / (kPi * d * d);
+}
+
+// Schlick-GGX masking (eq. 2.14) and the two remappings of eq. 2.15.
+inline double smithG1(double NoX, double k) { return NoX / (NoX * (1.0 - k) + k); }
+inline double kPunctual(double roughness) { return (roughness + 1.0) * (roughness + 1.0) / 8.0; }
+inline double kIbl(double alpha) { return alpha / 2.0; }
+
+// cos θ_h of GGX half vectors from the inverse CDF of D(h)(n·h): ξ ↦ √((1 − ξ)/(1 + (α² − 1)ξ)).
+inline double ggxCosTheta(double xi, double alpha) {
+    return std::sqrt((1.0 - xi) / (1.0 + (alpha * alpha - 1.0) * xi));
+}
+
+// Directional albedo of the specular lobe with the IBL k, split as F0·A + B (Karis 2013):
+// ∫ F·D·G/(4(n·l)(n·v)) (n·l) dω. Midpoint rule over the half-vector measure D(h)(n·h) (θ_h from
+// the inverse CDF, φ uniform), on which the integrand is F·G·(v·h)/((n·h)(n·v)).
+struct SpecularAlbedo {
+    double a = 0.0, b = 0.0;
+};
+
+inline SpecularAlbedo specularAlbedo(double NoV, double roughness, int steps = 256) {
+    const double alpha = std::max(roughness * roughness, 1e-4);  // the shaders' clamp
+    const double k = kIbl(alpha);
+    NoV = std::max(NoV, 1e-4);
+    const glm::dvec3 v(std::sqrt(std::max(0.0, 1.0 - NoV * NoV)), 0.0, NoV);
+    SpecularAlbedo out;
+    for (int j = 0; j < steps; ++j) {
+        const double cosTheta = ggxCosTheta((j + 0.5) / steps, alpha);
+        const double sinTheta = std::sqrt(std::max(0.0, 1.0 - cosTheta * cosTheta));
+        for (int i = 0; i < steps; ++i) {
+            const double phi = 2.0 * kPi * (i + 0.5) / steps;
+            const glm::dvec3 h(sinTheta * std::cos(phi), sinTheta * std::sin(phi), cosTheta);
+            const double VoH = glm::dot(v, h);
+            if (VoH <= 0.0) continue;
+            const double NoL = 2.0 * VoH * h.z - v.z;
+            if (NoL <= 0.0) continue;
+            const double gvis = smithG1(NoL, k) * smithG1(NoV, k) * VoH / (h.z * NoV);
+            const double w = fresnelWeight(VoH);
+            out.a += (1.0 - w) * gvis;
+            out.b += w * gvis;
+        }
+    }
+    out.a /= double(steps) * steps;
+    out.b /= double(steps) * steps;
+    return out;
+}
+
+// Split-sum prefiltering of a LINEAR environment L(d) = c + b·d (Karis: n = v = r, samples of the
+// GGX lobe weighted by n·l): by symmetry about n the result is c + s(α)·(b·n), with
+// s = E[(n·l)²·1(n·l > 0)] / E[(n·l)·1(n·l > 0)] over half vectors h ~ D(h)(n·h), n·l = 2(n·h)² − 1.
+inline double prefilterLinearScale(double roughness, int steps = 100000) {
+    if (roughness <= 0.0) return 1.0;
+    const double alpha = roughness * roughness;
+    double num = 0.0, den = 0.0;
+    for (int j = 0; j < steps; ++j) {
+        const double c = ggxCosTheta((j + 0.5) / steps, alpha);
+        const double NoL = 2.0 * c * c - 1.0;
+        if (NoL <= 0.0) continue;
+        num += NoL * NoL;
+        den += NoL;
+    }
+    return num / den;
+}
+
+}  // namespace pbr::reference
