@@ -23,8 +23,11 @@ void main() {
     uvec3 id = gl_GlobalInvocationID;
     if (id.x >= params.targetSize || id.y >= params.targetSize) return;
     vec3 n = cubeDirection(int(id.z), (vec2(id.xy) + 0.5) / float(params.targetSize));
-    if (params.roughness == 0.0) {  // the mirror level is a copy of the source
-        imageStore(target, ivec3(id), vec4(textureLod(source, n, 0.0).rgb, 1.0));
+    if (params.roughness == 0.0) {
+        // The mirror level (when smaller than the source): the source mip of this level's
+        // resolution, so that it is box-filtered rather than point-sampled (aliased).
+        float lod = log2(params.sourceFaceSize / float(params.targetSize));
+        imageStore(target, ivec3(id), vec4(textureLod(source, n, lod).rgb, 1.0));
         return;
     }
     float alpha = params.roughness * params.roughness;
@@ -34,6 +37,7 @@ void main() {
     for (uint i = 0u; i < params.sampleCount; ++i) {
         GgxSample s = ggxSample(i, params.sampleCount, alpha, basis, n);
         if (s.NoL <= 0.0) continue;
+        // Rough levels' lobes span several of their texels, so the per-sample footprint suffices.
         float lod = filteredLod(s.pdf, params.sampleCount, params.sourceFaceSize, params.sourceMipCount);
         sum += textureLod(source, s.l, lod).rgb * s.NoL;
         weight += s.NoL;

@@ -33,6 +33,12 @@ void imageBarrier(const vk::raii::CommandBuffer& cmd, const gpu::Image& image, v
 
 int prefilterSizeFor(int faceSize) { return std::min(faceSize, kPrefilterMaxSize); }
 
+int prefilterSamplesForLevel(int base, int level) {
+    long long n = base;
+    for (int m = 1; m < level && n < kPrefilterMaxSamples; ++m) n *= 4;
+    return int(std::min<long long>(std::max(n, 1LL), std::max(base, kPrefilterMaxSamples)));
+}
+
 int prefilterLevelsFor(int faceSize) {
     return std::min(kPrefilterLevels, fullMipCount(prefilterSizeFor(faceSize)));
 }
@@ -71,7 +77,10 @@ gpu::Image IblPrecompute::prefilter(gpu::Context& ctx, const gpu::Image& radianc
                                             .mipLevels = uint32_t(prefilterLevelsFor(int(radiance.extent.width))),
                                             .cube = true,
                                             .usage = vk::ImageUsageFlagBits::eSampled | vk::ImageUsageFlagBits::eStorage |
-                                                     vk::ImageUsageFlagBits::eTransferSrc});
+                                                     vk::ImageUsageFlagBits::eTransferSrc |
+                                                     vk::ImageUsageFlagBits::eTransferDst});
+    // Level 0 is copied when the sizes match; a larger source is sampled at the matching mip.
+    const bool copyMirrorLevel = radiance.extent.width == size;
     // One 2D-array view per mip (storage images address a single level).
     std::vector<vk::raii::ImageView> mipViews;
     for (uint32_t m = 0; m < out.mipLevels; ++m)
@@ -96,12 +105,23 @@ gpu::Image IblPrecompute::prefilter(gpu::Context& ctx, const gpu::Image& radianc
             {});
     }
     ctx.submitAndWait([&](const vk::raii::CommandBuffer& cmd) {
-        imageBarrier(cmd, out, vk::ImageLayout::eUndefined, vk::ImageLayout::eGeneral);
+        if (copyMirrorLevel) {
+            imageBarrier(cmd, out, vk::ImageLayout::eUndefined, vk::ImageLayout::eTransferDstOptimal);
+            imageBarrier(cmd, radiance, vk::ImageLayout::eShaderReadOnlyOptimal, vk::ImageLayout::eTransferSrcOptimal);
+            const vk::ImageSubresourceLayers level0{vk::ImageAspectFlagBits::eColor, 0, 0, 6};
+            cmd.copyImage(*radiance.image, vk::ImageLayout::eTransferSrcOptimal, *out.image,
+                          vk::ImageLayout::eTransferDstOptimal,
+                          vk::ImageCopy{.srcSubresource = level0, .dstSubresource = level0, .extent = {size, size, 1}});
+            imageBarrier(cmd, radiance, vk::ImageLayout::eTransferSrcOptimal, vk::ImageLayout::eShaderReadOnlyOptimal);
+            imageBarrier(cmd, out, vk::ImageLayout::eTransferDstOptimal, vk::ImageLayout::eGeneral);
+        } else {
+            imageBarrier(cmd, out, vk::ImageLayout::eUndefined, vk::ImageLayout::eGeneral);
+        }
         cmd.bindPipeline(vk::PipelineBindPoint::eCompute, *prefilterPipeline_);
-        for (uint32_t m = 0; m < out.mipLevels; ++m) {
+        for (uint32_t m = copyMirrorLevel ? 1 : 0; m < out.mipLevels; ++m) {
             const uint32_t mipSize = std::max(1u, size >> m);
             const PushParams params{.roughness = out.mipLevels > 1 ? float(m) / float(out.mipLevels - 1) : 0.0f,
-                                    .sampleCount = uint32_t(samples),
+                                    .sampleCount = uint32_t(prefilterSamplesForLevel(samples, int(m))),
                                     .sourceFaceSize = float(radiance.extent.width),
                                     .sourceMipCount = float(radiance.mipLevels),
                                     .targetSize = mipSize};

@@ -8,9 +8,15 @@
 namespace pbr {
 
 // Roughness of prefiltered mip m of `levels`: m / (levels − 1). pbr.frag inverts exactly this:
-// lod = roughness · (levels − 1).
+// lod = roughness · (levels − 1). Level 0 (a mirror) is the radiance cube's level 0 itself, so
+// mirror reflections keep the environment's full detail (a source larger than kPrefilterMaxSize is
+// read at the matching box-filtered mip, not point-sampled).
 constexpr int kPrefilterLevels = 6;  // at most: small cubes get fewer (prefilterLevelsFor)
-constexpr int kPrefilterMaxSize = 128;
+constexpr int kPrefilterMaxSize = 512;
+// Samples per texel: `base` at level 1, ×4 per coarser level (a quarter of the texels), so every
+// level costs about the same and the widest lobes are not the noisiest.
+constexpr int kPrefilterMaxSamples = 4096;
+int prefilterSamplesForLevel(int base, int level);
 constexpr int kBrdfLutSize = 128;
 constexpr int kBrdfLutSamples = 1024;
 

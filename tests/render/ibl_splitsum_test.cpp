@@ -6,19 +6,25 @@
 //   it loses the lobe's stretching and its shift away from r at oblique views (Karis 2013); the
 //   error grows with roughness and with 1 − n·v, and is largest on bright, small features (the
 //   studio's softboxes);
-// - its prefiltered cube is 128² (the radiance cube is 256²), 6 roughness levels interpolated
-//   trilinearly (roughness 0.5 falls between levels 0.4 and 0.6), 64 samples per texel; the LUT
-//   is 128² with 1024 samples per texel;
+// - its prefiltered cube has 6 roughness levels interpolated trilinearly (roughness 0.5 falls
+//   between levels 0.4 and 0.6), 64 samples per texel at level 1 and 4× more per coarser level;
+//   the LUT is 128² with 1024 samples per texel;
 // - importance sampling at 1024 Fibonacci samples with filtered (mip-matched) lookups is not
 //   exact either (≲ 1% for smooth lobes, more on sharp softbox edges at low roughness).
-// Measured (this machine, lavapipe), mean relative difference per sphere, n·v > 0.3:
-//   specular: roughness 0: 0.15–0.45%; 0.5: 5.6–8.2%; 1: 13–20% (p95 of all pixels 30%);
-//   final:    roughness 0: ≤ 0.45%;    0.5: 0.2–7%;   1: 0.35–13% (p95 19%; dielectrics are
+// This is a regression guard on the size of split-sum's approximation, not an oracle: the
+// oracles for split-sum are in ibl_prefilter_test.cpp (prefiltered levels and the lookup against
+// closed forms) and ibl_furnace_test.cpp (its energy). What the budget below covers is the gap
+// between split-sum's definition and the full integral, which has no closed form under the studio.
+// Measured (this machine, lavapipe), mean relative difference per sphere, n·v > 0.3, once the
+// prefilter converged to its definition (4× samples per coarser level):
+//   specular: roughness 0: ≤ 0.05%; 0.5: 8.0–10.1%; 1: 19.8–23.6% (p95 of all pixels 40%);
+//   final:    roughness 0: ≤ 0.05%; 0.5: 0.2–8.5%;  1: 0.4–19.8% (p95 25%; dielectrics are
 //             dominated by the identical SH diffuse).
 // The tolerances are those with ~30% margin: roughness 0 agrees to < 1% (both read the mirror
-// direction; split-sum's mirror level is the 128² copy of the 256² cube), and the growth with
+// direction; split-sum's mirror level is an exact copy of the radiance cube), and the growth with
 // roughness is split-sum's lobe approximation under the studio's bright, compact softboxes, not
-// noise (1024 samples; identical runs are bit-identical).
+// noise (1024 samples; identical runs are bit-identical). (With the earlier 64 samples at every
+// level, the noisy rough levels happened to land nearer importance sampling: 13–20%.)
 // Grazing pixels (n·v ≤ 0.3, from the exact ray/sphere hit) are excluded: there the n = v
 // assumption and the LUT's steep n·v edge dominate. Compared: per-pixel relative difference of
 // the RGB sum, |Σ split − Σ importance| / max(Σ importance, 0.05), for the specular term alone
@@ -154,11 +160,11 @@ void compareModes(pbr::DebugView view, const char* label, Tolerance tol) {
 }
 
 TEST(IblSplitSumVsImportance, SpecularAgreesAwayFromGrazing) {
-    compareModes(pbr::DebugView::Specular, "specular", {.mean = 0.11, .p95 = 0.40, .cellMean = {0.01, 0.12, 0.26}});
+    compareModes(pbr::DebugView::Specular, "specular", {.mean = 0.14, .p95 = 0.52, .cellMean = {0.01, 0.14, 0.31}});
 }
 
 TEST(IblSplitSumVsImportance, FinalAgreesAwayFromGrazing) {
-    compareModes(pbr::DebugView::Final, "final", {.mean = 0.06, .p95 = 0.25, .cellMean = {0.01, 0.10, 0.17}});
+    compareModes(pbr::DebugView::Final, "final", {.mean = 0.07, .p95 = 0.33, .cellMean = {0.01, 0.12, 0.26}});
 }
 
 }  // namespace
