@@ -17,8 +17,9 @@ glm::vec3 panoramaDirection(glm::vec2 uv);  // inverse of panoramaUv for unit di
 // Bilinear RGB lookup at uv, wrapping in u and clamping in v (texel centres at (i + ½)/width).
 glm::vec3 samplePanorama(const Image& image, glm::vec2 uv);
 
-// Resamples a panorama (RGBA, at least 2×1) into level 0 of `cube`, supersampling when the
-// panorama is finer than the cube. Texels must already be sanitized.
+// Resamples a panorama (RGBA, at least 2×1) into level 0 of `cube` by area: each texel is the
+// bilinear panorama averaged over the texel's solid angle, with as many points as the panorama's
+// local pixel density needs (many more toward the poles). Texels must already be sanitized.
 void panoramaToCube(const Image& image, Cubemap& cube);
 
 }  // namespace pbr
