@@ -4,6 +4,7 @@
 #include <cctype>
 
 #include "core/error.h"
+#include "gpu/format_requirements.h"
 
 namespace pbr::gpu {
 namespace {
@@ -108,6 +109,13 @@ DeviceInfo describe(const vk::raii::PhysicalDevice& device, uint32_t index) {
     } else if (findQueueFamily(device) < 0) {
         info.usable = false;
         info.rejectReason = "no queue family with graphics and compute";
+    } else if (const auto missing = missingFormatFeatures([&](vk::Format f) {
+                   return device.getFormatProperties(f).optimalTilingFeatures;
+               });
+               !missing.empty()) {
+        info.usable = false;
+        info.rejectReason = "missing format features: " + missing.front() +
+                            (missing.size() > 1 ? " (and " + std::to_string(missing.size() - 1) + " more)" : "");
     }
     return info;
 }

@@ -70,6 +70,14 @@ void transition(const vk::raii::CommandBuffer& cmd, const Image& image, vk::Imag
     cmd.pipelineBarrier2({.imageMemoryBarrierCount = 1, .pImageMemoryBarriers = &barrier});
 }
 
+void barrierTransferToHost(const vk::raii::CommandBuffer& cmd) {
+    const vk::MemoryBarrier2 barrier{.srcStageMask = vk::PipelineStageFlagBits2::eAllTransfer,
+                                     .srcAccessMask = vk::AccessFlagBits2::eTransferWrite,
+                                     .dstStageMask = vk::PipelineStageFlagBits2::eHost,
+                                     .dstAccessMask = vk::AccessFlagBits2::eHostRead};
+    cmd.pipelineBarrier2({.memoryBarrierCount = 1, .pMemoryBarriers = &barrier});
+}
+
 namespace {
 
 void barrierMip(const vk::raii::CommandBuffer& cmd, const Image& image, uint32_t mip,

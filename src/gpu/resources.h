@@ -48,6 +48,10 @@ Image createImage(const Context& ctx, const ImageDesc& desc);
 void transition(const vk::raii::CommandBuffer& cmd, const Image& image, vk::ImageLayout from,
                 vk::ImageLayout to, vk::ImageAspectFlags aspect = vk::ImageAspectFlagBits::eColor);
 
+// Makes transfer writes (copies into host-visible buffers) visible to host reads after the fence:
+// record it after every copy whose result the CPU reads.
+void barrierTransferToHost(const vk::raii::CommandBuffer& cmd);
+
 // Uploads `data` (tightly packed, level 0 of every layer, layer-major) through a staging buffer,
 // then fills the remaining mips by linear blits; leaves the image SHADER_READ_ONLY_OPTIMAL.
 void uploadWithMips(Context& ctx, const Image& image, std::span<const std::byte> data);

@@ -67,6 +67,7 @@ void recordForwardPass(const vk::raii::CommandBuffer& cmd, const FrameTargets& t
     cmd.copyImageToBuffer(*result.image, vk::ImageLayout::eTransferSrcOptimal, *t.readback.buffer,
                           vk::BufferImageCopy{.imageSubresource = {vk::ImageAspectFlagBits::eColor, 0, 0, 1},
                                               .imageExtent = {extent.width, extent.height, 1}});
+    gpu::barrierTransferToHost(cmd);
 }
 
 }  // namespace pbr

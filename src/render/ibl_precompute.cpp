@@ -177,6 +177,7 @@ Cubemap readbackCube(gpu::Context& ctx, const gpu::Image& cube) {
     ctx.submitAndWait([&](const vk::raii::CommandBuffer& cmd) {
         gpu::transition(cmd, cube, vk::ImageLayout::eShaderReadOnlyOptimal, vk::ImageLayout::eTransferSrcOptimal);
         cmd.copyImageToBuffer(*cube.image, vk::ImageLayout::eTransferSrcOptimal, *buffer.buffer, regions);
+        gpu::barrierTransferToHost(cmd);
         gpu::transition(cmd, cube, vk::ImageLayout::eTransferSrcOptimal, vk::ImageLayout::eShaderReadOnlyOptimal);
     });
     for (uint32_t m = 0; m < cube.mipLevels; ++m) {
