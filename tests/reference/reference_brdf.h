@@ -28,6 +28,40 @@ inline double smithG1(double NoX, double k) { return NoX / (NoX * (1.0 - k) + k)
 inline double kPunctual(double roughness) { return (roughness + 1.0) * (roughness + 1.0) / 8.0; }
 inline double kIbl(double alpha) { return alpha / 2.0; }
 
+// The Fresnel-coupled Lambert lobe of docs/shading.md: (1 − F0)(1 − metallic)·baseColor/π ·
+// (1 − w(n·l))(1 − w(n·v)) / (1 − K), K = 2∫₀¹ w(μ) μ dμ, integrated here (not the shader's
+// constant).
+inline double diffuseFresnelNorm() {
+    static const double norm = [] {
+        constexpr int kSteps = 200000;
+        double k = 0.0;
+        for (int i = 0; i < kSteps; ++i) {
+            const double mu = (i + 0.5) / kSteps;
+            k += fresnelWeight(mu) * mu;
+        }
+        return 1.0 - 2.0 * k / kSteps;
+    }();
+    return norm;
+}
+
+inline glm::dvec3 diffuseBrdf(glm::dvec3 baseColor, double metallic, double NoL, double NoV) {
+    const glm::dvec3 f0 = glm::mix(glm::dvec3(0.04), baseColor, metallic);
+    const double w = (1.0 - fresnelWeight(NoL)) * (1.0 - fresnelWeight(NoV)) / diffuseFresnelNorm();
+    return (glm::dvec3(1.0) - f0) * (1.0 - metallic) * baseColor * (w / kPi);
+}
+
+// Cook-Torrance F·D·G/(4(n·l)(n·v)) for a punctual light (k = (r + 1)²/8).
+inline glm::dvec3 specularBrdf(glm::dvec3 n, glm::dvec3 l, glm::dvec3 v, glm::dvec3 baseColor, double metallic,
+                               double roughness) {
+    const glm::dvec3 h = glm::normalize(l + v);
+    const double NoL = glm::dot(n, l), NoV = glm::dot(n, v), NoH = glm::dot(n, h), VoH = glm::dot(v, h);
+    const glm::dvec3 f0 = glm::mix(glm::dvec3(0.04), baseColor, metallic);
+    const glm::dvec3 F = f0 + (glm::dvec3(1.0) - f0) * fresnelWeight(VoH);
+    const double k = kPunctual(roughness);
+    const double D = ggx(NoH, roughness * roughness);
+    return F * (D * smithG1(NoL, k) * smithG1(NoV, k) / (4.0 * NoL * NoV));
+}
+
 // cos θ_h of GGX half vectors from the inverse CDF of D(h)(n·h): ξ ↦ √((1 − ξ)/(1 + (α² − 1)ξ)).
 inline double ggxCosTheta(double xi, double alpha) {
     return std::sqrt((1.0 - xi) / (1.0 + (alpha * alpha - 1.0) * xi));
