@@ -3,7 +3,8 @@
 # The ONE implementation of a case: ctest (tests/golden/CMakeLists.txt) and tools/update-goldens.sh
 # both run this script, so the test and the update can never render differently.
 #
-#   tools/golden-case.sh [--update] [--exact] [--pbrender EXE] [--results DIR] [--golden-dir DIR] CASE
+#   tools/golden-case.sh [--update [--accept-changed]] [--exact] [--pbrender EXE] [--results DIR]
+#                        [--golden-dir DIR] CASE
 #
 # --exact replaces the case's tolerance by "bit-identical" (threshold 0, fail fraction 0, alpha
 # compared): the determinism tests. --golden-dir reads/writes goldens (and the manifest) in DIR
@@ -16,13 +17,21 @@
 #   update: the same render, then (if a golden existed) review.html comparing the old golden with
 #           the new render under the case's tolerance; then golden/CASE.exr (or .png), the preview
 #           golden/CASE.png and the case's entry in golden/manifest.json are rewritten.
-# Exit codes: 0 pass (or updated), 1 the comparison or the render failed, 2 usage/setup error,
+# The render is pinned to the lavapipe device ("--device llvmpipe"), so the goldens mean the same
+# on a machine with a GPU. PBRENDER_GOLDEN_DEVICE=NAME renders on another device instead and
+# compares with the lavapipe goldens under the looser "crossDeviceTolerance" of cases.json (never
+# with --update: the goldens are lavapipe's).
+# --update refuses to overwrite a golden the new render differs from beyond the case's tolerance
+# ("changed") unless --accept-changed is given; it prints the comparison either way.
+# Exit codes: 0 pass (or updated), 1 the comparison or the render failed (or the update was
+# refused), 2 usage/setup error,
 # 77 skipped (the case needs the shared assets and the asset root is missing; or the case is marked
 # skipIfUnsupported and the renderer says the feature is not supported).
 set -uo pipefail
 
 repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 update=0
+accept_changed=0
 exact=0
 exe="${PBRENDER:-$repo/build/pbrender}"
 results=""
@@ -31,11 +40,12 @@ case_name=""
 while [[ $# -gt 0 ]]; do
     case "$1" in
         --update) update=1 ;;
+        --accept-changed) accept_changed=1 ;;
         --exact) exact=1 ;;
         --pbrender) exe="$2"; shift ;;
         --results) results="$2"; shift ;;
         --golden-dir) golden_dir="$2"; shift ;;
-        -h|--help) sed -n '2,21p' "${BASH_SOURCE[0]}"; exit 0 ;;
+        -h|--help) sed -n '2,30p' "${BASH_SOURCE[0]}"; exit 0 ;;
         -*) echo "golden-case: unknown option '$1'" >&2; exit 2 ;;
         *) [[ -z "$case_name" ]] || { echo "golden-case: one CASE only" >&2; exit 2; }; case_name="$1" ;;
     esac
@@ -56,7 +66,7 @@ if ! err="$(cmake -DCASES="$cases_file" -DMODE=case -DCASE="$case_name" -DOUT="$
     exit 2
 fi
 info="$(cat "$info_file")"
-scene="" width="" height="" msaa="" output="" needs_assets=0 skip_unsupported=0 tolerance=""
+scene="" width="" height="" msaa="" output="" needs_assets=0 skip_unsupported=0 tolerance="" cross_device_tolerance=""
 extra=()
 while IFS= read -r line; do
     key="${line%%=*}" value="${line#*=}"
@@ -64,6 +74,7 @@ while IFS= read -r line; do
         scene) scene="$value" ;; width) width="$value" ;; height) height="$value" ;; msaa) msaa="$value" ;;
         output) output="$value" ;; needsAssets) needs_assets="$value" ;;
         skipIfUnsupported) skip_unsupported="$value" ;; tolerance) tolerance="$value" ;;
+        crossDeviceTolerance) cross_device_tolerance="$value" ;;
         arg) extra+=("$value") ;;
     esac
 done <<<"$info"
@@ -97,17 +108,23 @@ if [[ "$needs_assets" == 1 && ! -d "$asset_root/models" ]]; then
 fi
 
 # --- render ------------------------------------------------------------------------------------------
+golden_device="llvmpipe"
+device="${PBRENDER_GOLDEN_DEVICE:-$golden_device}"
+if [[ "$device" != "$golden_device" && $update -eq 1 ]]; then
+    echo "golden-case: goldens are rendered on $golden_device; unset PBRENDER_GOLDEN_DEVICE to update" >&2
+    exit 2
+fi
 cmd=("$exe" render)
 [[ -n "$scene" ]] && cmd+=("$scene")  # run from the repo: no machine paths in the golden's metadata
 # --no-cache: a golden run always exercises the whole IBL pre-computation, never a stale entry.
-cmd+=(--validate --no-cache --width "$width" --height "$height" --msaa "$msaa" "${extra[@]}")
+cmd+=(--validate --no-cache --device "$device" --width "$width" --height "$height" --msaa "$msaa" "${extra[@]}")
 candidate="$out/candidate.$output"
 cmd+=(-o "$candidate")
 [[ "$output" == exr ]] && cmd+=(-o "$out/preview.png")
 # The command as recorded in the manifest: repo-relative, executable as plain "pbrender".
 shown=(pbrender render)
 [[ -n "$scene" ]] && shown+=("$scene")
-shown+=(--validate --no-cache --width "$width" --height "$height" --msaa "$msaa" "${extra[@]}" -o "$case_name.$output")
+shown+=(--validate --no-cache --device "$golden_device" --width "$width" --height "$height" --msaa "$msaa" "${extra[@]}" -o "$case_name.$output")
 start=$EPOCHREALTIME
 (cd "$repo" && "${cmd[@]}") >"$out/render.log" 2>&1
 rc=$?
@@ -129,6 +146,10 @@ fi
 
 golden="$golden_dir/$case_name.$output"
 [[ $exact -eq 1 ]] && tolerance='{"threshold": 0, "fail_fraction": 0, "compare_alpha": true}'
+if [[ "$device" != "$golden_device" ]]; then
+    tolerance="$cross_device_tolerance"
+    echo "NOTE $case_name: rendered on '$device', compared with the $golden_device golden under crossDeviceTolerance $tolerance"
+fi
 printf '%s\n' "$tolerance" >"$out/tolerance.json"
 
 # --- check -------------------------------------------------------------------------------------------
@@ -177,6 +198,18 @@ if [[ -f "$golden" ]]; then
         1) status="changed" ;;
         *) status="incomparable" ;;
     esac
+    cmake -DJSON="$out/compare.json" -DOUT="$out/summary.txt" -P "$repo/tests/golden/compare_summary.cmake" 2>/dev/null ||
+        echo "(no comparison)" >"$out/summary.txt"
+    if [[ "$status" == changed || "$status" == incomparable ]] && [[ $accept_changed -eq 0 ]]; then
+        echo "REFUSED $case_name: the new render differs from the golden beyond the case's tolerance ($(cat "$out/summary.txt"))" >&2
+        sed 's/^/  /' "$out/compare.log" >&2
+        echo "  review: $out/review.html" >&2
+        echo "  after looking at it, re-run with --accept-changed to overwrite" >&2
+        echo "refused" >"$out/update-status"
+        exit 1
+    fi
+else
+    echo "new golden" >"$out/summary.txt"
 fi
 mkdir -p "$golden_dir"
 cp "$candidate" "$golden.tmp" && mv "$golden.tmp" "$golden" || exit 2
@@ -192,8 +225,10 @@ json_str() {  # JSON string literal of $1
     printf '"%s"' "$s"
 }
 version="$("$exe" --version 2>/dev/null | head -n 1)"
-driver="$(grep -m1 -o '"driverInfo": *"[^"]*"' <("$exe" info --json 2>/dev/null) | sed 's/.*: *"\(.*\)"/\1/')"
-device="$(grep -m1 -o '"name": *"[^"]*"' <("$exe" info --json 2>/dev/null) | sed 's/.*: *"\(.*\)"/\1/')"
+# The device and driver that actually rendered it, from the image's own metadata.
+metadata="$(oiiotool --info -v "$golden" 2>/dev/null)"
+device="$(sed -n 's/^ *pbrender:device: "\(.*\)"$/\1/p' <<<"$metadata" | head -n 1)"
+driver="$(sed -n 's/^ *pbrender:driver: "\(.*\)"$/\1/p' <<<"$metadata" | head -n 1)"
 args_json="" command_str=""
 for a in "${extra[@]}"; do args_json+="${args_json:+, }$(json_str "$a")"; done
 for a in "${shown[@]}"; do command_str+="${command_str:+ }$(printf '%q' "$a")"; done

@@ -33,6 +33,12 @@ foreach(_spec "default;2;2" "default;1;2" "scene-lights;1;2" "scene-damaged-helm
                        ENVIRONMENT "${_env}" TIMEOUT 300)
 endforeach()
 
+# The manifest records each golden's SHA-256, tolerance, size, arguments and device (lavapipe).
+add_test(NAME golden-manifest.matches-goldens
+         COMMAND ${CMAKE_COMMAND} -DCASES=${_cases_file} -DMANIFEST=${CMAKE_SOURCE_DIR}/golden/manifest.json
+                 -DGOLDEN_DIR=${CMAKE_SOURCE_DIR}/golden -P ${CMAKE_CURRENT_SOURCE_DIR}/manifest_check.cmake)
+set_tests_properties(golden-manifest.matches-goldens PROPERTIES LABELS "golden")
+
 # The suite can fail: a case checked against another case's golden must fail, with a report.
 add_test(NAME golden-selftest.mismatch-fails-with-report
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/selftest.sh $<TARGET_FILE:pbrender>

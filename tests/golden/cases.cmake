@@ -6,7 +6,8 @@
 #           one case name per line
 #       cmake -DCASES=golden/cases.json -DMODE=case -DCASE=NAME [-DOUT=FILE] -P tests/golden/cases.cmake
 #           KEY=VALUE lines: name, scene, width, height, msaa, output, needsAssets,
-#           skipIfUnsupported, tolerance (compact JSON), then one "arg=" line per extra CLI argument
+#           skipIfUnsupported, tolerance and crossDeviceTolerance (compact JSON), then one "arg="
+#           line per extra CLI argument
 # (CMake's string(JSON) is used because cmake is a build dependency already; jq is not.)
 # A case's width, height, msaa, output, tolerance, toleranceReason and needsAssets default to the
 # file's "defaults" object.
@@ -84,7 +85,7 @@ function(_pbr_golden_print_case cases_file case_name)
   endif()
   set(i ${found})
   set(known name scene args width height msaa output tolerance toleranceReason needsAssets
-            skipIfUnsupported description)
+            skipIfUnsupported description crossDeviceTolerance crossDeviceToleranceReason)
   string(JSON nkeys LENGTH "${json}" cases ${i})
   math(EXPR lastkey "${nkeys} - 1")
   foreach(k RANGE ${lastkey})
@@ -103,14 +104,20 @@ function(_pbr_golden_print_case cases_file case_name)
   _pbr_golden_field("${json}" ${i} skipIfUnsupported OFF skip_unsupported)
   _pbr_golden_field("${json}" ${i} tolerance "" tolerance)
   _pbr_golden_field("${json}" ${i} toleranceReason "" reason)
+  _pbr_golden_field("${json}" ${i} crossDeviceTolerance "" cross_tolerance)
+  _pbr_golden_field("${json}" ${i} crossDeviceToleranceReason "" cross_reason)
   if(NOT output MATCHES "^(exr|png)$")
     message(FATAL_ERROR "${cases_file}: case '${case_name}': output must be \"exr\" or \"png\", got '${output}'")
   endif()
   if(tolerance STREQUAL "" OR reason STREQUAL "")
     message(FATAL_ERROR "${cases_file}: case '${case_name}': needs a tolerance and a toleranceReason (or defaults)")
   endif()
-  # Compact the tolerance to one line.
+  if(cross_tolerance STREQUAL "" OR cross_reason STREQUAL "")
+    message(FATAL_ERROR "${cases_file}: case '${case_name}': needs a crossDeviceTolerance and its reason (or defaults)")
+  endif()
+  # Compact the tolerances to one line.
   string(REGEX REPLACE "[\r\n]+ *" " " tolerance "${tolerance}")
+  string(REGEX REPLACE "[\r\n]+ *" " " cross_tolerance "${cross_tolerance}")
   foreach(flag needs_assets skip_unsupported)
     if(${flag})
       set(${flag} 1)
@@ -127,6 +134,7 @@ function(_pbr_golden_print_case cases_file case_name)
   string(APPEND text "needsAssets=${needs_assets}\n")
   string(APPEND text "skipIfUnsupported=${skip_unsupported}\n")
   string(APPEND text "tolerance=${tolerance}\n")
+  string(APPEND text "crossDeviceTolerance=${cross_tolerance}\n")
   string(JSON nargs ERROR_VARIABLE err LENGTH "${json}" cases ${i} args)
   if(NOT err AND nargs GREATER 0)
     math(EXPR lastarg "${nargs} - 1")
