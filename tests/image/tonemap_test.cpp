@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace {
@@ -43,23 +44,27 @@ TEST(ToneMap, NeutralKeepsLowValuesAndCompressesHighlights) {
     pbr::toneMapPixel(mid, out, 0.0f, ToneMapper::Neutral);
     EXPECT_NEAR(out[0], 0.46f, 1e-6);
     EXPECT_NEAR(out[1], 0.26f, 1e-6);
+    // Grey 100: offset 0.04, peak 99.96 is compressed to 1 − 0.24²/(99.96 + 0.24 − 0.76) and, being
+    // grey, fully desaturated to that peak (the reference implementation's formulas by hand).
     const float bright[3] = {100.0f, 100.0f, 100.0f};
     pbr::toneMapPixel(bright, out, 0.0f, ToneMapper::Neutral);
-    EXPECT_GT(out[0], 0.97f);
-    EXPECT_LE(out[0], 1.0f);
+    EXPECT_NEAR(out[0], 1.0 - 0.0576 / 99.44, 1e-5);
 }
 
-TEST(ToneMap, AcesIsMonotonicAndBounded) {
+// Hill's fit: both matrices have unit row sums, so a grey x maps to min(1, f(x)) with his
+// rational RRT+ODT curve f(x) = (x(x + 0.0245786) − 0.000090537) / (x(0.983729x + 0.432951) + 0.238081);
+// f → 1/0.983729 > 1, so bright greys saturate at 1.
+TEST(ToneMap, AcesFollowsHillsCurveOnGreys) {
     float prev = -1.0f;
     for (float x = 0.0f; x < 50.0f; x = x * 1.3f + 0.01f) {
         const float in[3] = {x, x, x};
         float out[3];
         pbr::toneMapPixel(in, out, 0.0f, ToneMapper::Aces);
+        const double f = (x * (x + 0.0245786) - 0.000090537) / (x * (0.983729 * x + 0.4329510) + 0.238081);
+        EXPECT_NEAR(out[1], std::clamp(f, 0.0, 1.0), 2e-5) << "grey " << x;
         EXPECT_GE(out[1], prev);
-        EXPECT_LE(out[1], 1.0f);
         prev = out[1];
     }
-    EXPECT_GT(prev, 0.9f);
 }
 
 TEST(ToneMap, NamesRoundTrip) {

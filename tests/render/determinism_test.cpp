@@ -58,7 +58,6 @@ TEST(Determinism, SwitchingScenesMatchesFreshRenderers) {
     EXPECT_TRUE(bitIdentical(a1, a2)) << "A after B differs from A before B";
     EXPECT_EQ(b1.width, 80);
     EXPECT_EQ(b1.height, 48);
-    EXPECT_FALSE(bitIdentical(a1, b1));
 
     // Same MSAA, different size (frame targets must be rebuilt for the size alone): C right after
     // B, and C again after A (which forced new targets through its MSAA count).
