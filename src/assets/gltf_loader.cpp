@@ -6,6 +6,7 @@
 #include <fstream>
 #include <string_view>
 
+#include "assets/gltf_animation.h"
 #include "assets/gltf_context.h"
 #include "assets/gltf_image.h"
 #include "assets/gltf_material.h"
@@ -69,11 +70,11 @@ void checkExtensions(const tinygltf::Model& doc, const std::string& file, std::v
                            joined(ignored));
 }
 
-// Features a static renderer draws without: said once each so nobody wonders why.
+// Features pbrender draws without: said once each so nobody wonders why. (Animations play when
+// the scene's animation block asks for them; otherwise the file's rest pose is drawn.)
 void warnIgnoredFeatures(const tinygltf::Model& doc, const std::string& file, std::vector<std::string>& warnings) {
     if (std::any_of(doc.nodes.begin(), doc.nodes.end(), [](const tinygltf::Node& n) { return n.skin >= 0; }))
         warnings.push_back(file + ": skins ignored (meshes drawn in their bind pose)");
-    if (!doc.animations.empty()) warnings.push_back(file + ": animations ignored (static pose)");
 }
 
 }  // namespace
@@ -114,6 +115,7 @@ Model loadGltf(const std::filesystem::path& path) {
     model.meshes.reserve(doc.meshes.size());
     for (size_t i = 0; i < doc.meshes.size(); ++i) model.meshes.push_back(gltf::convertMesh(ctx, i, model.materials));
     gltf::flattenScene(ctx, model);
+    gltf::convertAnimations(ctx, model);
     return model;
 }
 

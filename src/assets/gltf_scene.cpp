@@ -62,7 +62,7 @@ int nodeLight(const Context& ctx, const tinygltf::Node& node, const std::string&
 
 }  // namespace
 
-glm::mat4 localTransform(const Context& ctx, size_t index) {
+Node readNode(const Context& ctx, size_t index) {
     const tinygltf::Node& n = ctx.doc.nodes[index];
     const std::string where = element("nodes", index, n.name);
     auto lengthOk = [&](const std::vector<double>& v, size_t want, const char* what) {
@@ -71,21 +71,22 @@ glm::mat4 localTransform(const Context& ctx, size_t index) {
                                  std::to_string(v.size()));
         return !v.empty();
     };
+    Node node;
+    node.name = n.name;
+    node.children = n.children;
     if (lengthOk(n.matrix, 16, "matrix")) {
         glm::mat4 m;
         for (int i = 0; i < 16; ++i) glm::value_ptr(m)[i] = float(n.matrix[size_t(i)]);  // column-major
-        return m;
+        node.matrix = m;
+        return node;
     }
-    glm::mat4 m(1.0f);
     if (lengthOk(n.translation, 3, "translation"))
-        m = glm::translate(m, glm::vec3(float(n.translation[0]), float(n.translation[1]), float(n.translation[2])));
-    if (lengthOk(n.rotation, 4, "rotation")) {
-        const glm::quat q(float(n.rotation[3]), float(n.rotation[0]), float(n.rotation[1]), float(n.rotation[2]));
-        m *= glm::mat4_cast(glm::normalize(q));
-    }
-    if (lengthOk(n.scale, 3, "scale"))
-        m = glm::scale(m, glm::vec3(float(n.scale[0]), float(n.scale[1]), float(n.scale[2])));
-    return m;
+        node.translation = glm::vec3(float(n.translation[0]), float(n.translation[1]), float(n.translation[2]));
+    if (lengthOk(n.rotation, 4, "rotation"))
+        node.rotation = glm::normalize(
+            glm::quat(float(n.rotation[3]), float(n.rotation[0]), float(n.rotation[1]), float(n.rotation[2])));
+    if (lengthOk(n.scale, 3, "scale")) node.scale = glm::vec3(float(n.scale[0]), float(n.scale[1]), float(n.scale[2]));
+    return node;
 }
 
 void flattenScene(const Context& ctx, Model& model) {
@@ -96,6 +97,12 @@ void flattenScene(const Context& ctx, Model& model) {
             if (!inRange(child, nodeCount))
                 fail(ctx, element("nodes", i, doc.nodes[i].name),
                      "child " + std::to_string(child) + " out of range (" + std::to_string(nodeCount) + " nodes)");
+
+    model.nodes.clear();
+    for (size_t i = 0; i < nodeCount; ++i) model.nodes.push_back(readNode(ctx, i));
+    for (size_t i = 0; i < nodeCount; ++i)
+        for (int child : model.nodes[i].children)
+            if (model.nodes[size_t(child)].parent < 0) model.nodes[size_t(child)].parent = int(i);
 
     std::vector<int> roots;
     std::string rootsWhere;
@@ -134,21 +141,25 @@ void flattenScene(const Context& ctx, Model& model) {
             if (state[size_t(node)] == 1) fail(ctx, from, "node cycle: reaches its ancestor " + where);
             if (state[size_t(node)] == 2) fail(ctx, from, where + " is reached twice (glTF nodes have one parent)");
             state[size_t(node)] = 1;
-            const glm::mat4 world = parent * localTransform(ctx, size_t(node));
+            const glm::mat4 world = parent * localMatrix(model.nodes[size_t(node)]);
             if (n.mesh >= 0 || n.mesh < -1) {
                 if (!inRange(n.mesh, doc.meshes.size()))
                     fail(ctx, where, "mesh " + std::to_string(n.mesh) + " out of range (" +
                                          std::to_string(doc.meshes.size()) + " meshes)");
                 // A mirroring world (negative determinant) stays as it is; the renderer flips winding.
-                model.instances.push_back({n.mesh, world, n.name});
+                model.instances.push_back({n.mesh, world, n.name, node});
             }
             if (n.camera >= 0 || n.camera < -1) {
                 if (!inRange(n.camera, doc.cameras.size()))
                     fail(ctx, where, "camera " + std::to_string(n.camera) + " out of range");
                 model.cameras.push_back(toCamera(doc.cameras[size_t(n.camera)], world));
+                model.cameras.back().node = node;
             }
             const int light = nodeLight(ctx, n, where);
-            if (light >= 0) model.lights.push_back(toLight(ctx, light, world));
+            if (light >= 0) {
+                model.lights.push_back(toLight(ctx, light, world));
+                model.lights.back().node = node;
+            }
             stack.push_back({node, world, 0});
         };
         enter(root, glm::mat4(1.0f), rootsWhere);

@@ -8,11 +8,11 @@
 
 namespace pbr::gltf {
 
-// The node's local transform: its matrix, or T * R * S.
-glm::mat4 localTransform(const Context& ctx, size_t node);
+// Node `index` as the file defines it (children, TRS or matrix); the parent is filled in later.
+Node readNode(const Context& ctx, size_t index);
 
-// Walks the default scene (else scene 0, else every root node) and appends instances, lights and
-// cameras to `model`. A node cycle, a node with two parents, or an out-of-range index throws.
+// Fills model.nodes, then walks the default scene (else scene 0, else every root node) and
+// appends instances, lights and cameras (each with its node index) to `model`. A node cycle, a node with two parents, or an out-of-range index throws.
 void flattenScene(const Context& ctx, Model& model);
 
 }  // namespace pbr::gltf

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <limits>
 
+#include <glm/gtc/matrix_transform.hpp>
+
 namespace pbr {
 
 glm::mat3 TextureTransform::matrix() const {
@@ -12,6 +14,16 @@ glm::mat3 TextureTransform::matrix() const {
     const glm::mat3 r(c, -s, 0, s, c, 0, 0, 0, 1);
     const glm::mat3 sc(scale.x, 0, 0, 0, scale.y, 0, 0, 0, 1);
     return t * r * sc;
+}
+
+glm::mat4 trsMatrix(const glm::vec3& translation, const glm::quat& rotation, const glm::vec3& scale) {
+    glm::mat4 m = glm::translate(glm::mat4(1.0f), translation);
+    m *= glm::mat4_cast(rotation);
+    return glm::scale(m, scale);
+}
+
+glm::mat4 localMatrix(const Node& node) {
+    return node.matrix ? *node.matrix : trsMatrix(node.translation, node.rotation, node.scale);
 }
 
 namespace {

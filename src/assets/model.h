@@ -99,6 +99,41 @@ struct MeshInstance {
     int mesh = 0;
     glm::mat4 world{1.0f};  // node chain composed; may have a negative determinant (mirror)
     std::string nodeName;
+    int node = -1;  // index into Model::nodes (-1: built-in models, which have no node graph)
+};
+
+// A glTF node as the file defines it, kept so animations can re-pose the hierarchy at any time.
+struct Node {
+    std::string name;
+    int parent = -1;
+    std::vector<int> children;
+    glm::vec3 translation{0.0f};
+    glm::quat rotation{1.0f, 0.0f, 0.0f, 0.0f};
+    glm::vec3 scale{1.0f};
+    std::optional<glm::mat4> matrix;  // when set, replaces T·R·S (glTF forbids animating it)
+};
+
+// T·R·S of `translation`, `rotation`, `scale` (or `matrix` when set): the node's local transform.
+glm::mat4 trsMatrix(const glm::vec3& translation, const glm::quat& rotation, const glm::vec3& scale);
+glm::mat4 localMatrix(const Node& node);
+
+// One glTF animation channel with its sampler's data, decoded to float.
+enum class AnimationPath { Translation, Rotation, Scale, Weights };
+enum class AnimationInterpolation { Step, Linear, CubicSpline };
+
+struct AnimationChannel {
+    int node = 0;
+    AnimationPath path = AnimationPath::Translation;
+    AnimationInterpolation interpolation = AnimationInterpolation::Linear;
+    std::vector<float> times;   // seconds, strictly increasing
+    std::vector<float> values;  // per key `components` floats (×3 for CUBICSPLINE: in, value, out)
+    int components = 3;         // 3 (T, S), 4 (R: x y z w), morph-target count (weights)
+};
+
+struct Animation {
+    std::string name;
+    std::vector<AnimationChannel> channels;
+    float duration = 0.0f;  // last key time over all channels
 };
 
 enum class LightType { Point, Directional, Spot };
@@ -115,6 +150,7 @@ struct PunctualLight {
     float outerConeAngle = 0.78539816f;   // radians (π/4)
     glm::vec3 position{0.0f};
     glm::vec3 direction{0.0f, 0.0f, -1.0f};  // the direction light travels, world space
+    int node = -1;  // the node carrying it (index into Model::nodes)
 };
 
 struct Camera {
@@ -125,6 +161,7 @@ struct Camera {
     float xmag = 1.0f, ymag = 1.0f;  // orthographic
     float znear = 0.01f, zfar = 0.0f;  // zfar 0 = infinite
     glm::mat4 world{1.0f};  // camera-to-world (looks down its local -Z, +Y up)
+    int node = -1;  // the node carrying it (index into Model::nodes)
 };
 
 struct Model {
@@ -136,6 +173,8 @@ struct Model {
     std::vector<Sampler> samplers;
     std::vector<PunctualLight> lights;
     std::vector<Camera> cameras;
+    std::vector<Node> nodes;          // the file's node graph (empty for built-in models)
+    std::vector<Animation> animations;
     std::vector<std::string> warnings;  // e.g. used-but-unsupported extensions (one line)
 
     // World-space bounds over all instances; min > max when there is no geometry.

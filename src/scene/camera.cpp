@@ -79,7 +79,8 @@ CameraMatrices computeCamera(const LoadedScene& scene, float aspect) {
     if (desc.mode == CameraMode::Auto) {
         // Look at the bounding sphere from +Z, raised 15° — documented in docs/scene-format.md.
         glm::vec3 lo, hi;
-        if (!sceneBounds(scene, lo, hi)) lo = hi = glm::vec3(0.0f);
+        if (scene.framing) lo = scene.framing->lo, hi = scene.framing->hi;
+        else if (!sceneBounds(scene, lo, hi)) lo = hi = glm::vec3(0.0f);
         target = (lo + hi) * 0.5f;
         const float radius = std::max(glm::length(hi - lo) * 0.5f, 1e-3f);
         const float fovMin = std::min(fovY, 2.0f * std::atan(std::tan(fovY * 0.5f) * aspect));
@@ -88,6 +89,9 @@ CameraMatrices computeCamera(const LoadedScene& scene, float aspect) {
         eye = target + distance * glm::vec3(0.0f, std::sin(elevation), std::cos(elevation));
         up = {0.0f, 1.0f, 0.0f};
     }
+    if (desc.orbitDeg != 0.0f)  // about the target, around `up`: +90° takes an eye on +Z to +X
+        eye = target + glm::vec3(glm::rotate(glm::mat4(1.0f), glm::radians(desc.orbitDeg), glm::normalize(up)) *
+                                 glm::vec4(eye - target, 0.0f));
     m.position = eye;
     m.view = glm::lookAtRH(eye, target, up);
     fitDepthRange(scene, eye, m.nearPlane, m.farPlane);

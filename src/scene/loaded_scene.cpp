@@ -1,6 +1,7 @@
 #include "scene/loaded_scene.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 
@@ -14,8 +15,10 @@ namespace pbr {
 
 LoadedScene loadScene(const Scene& scene, RenderStats& stats) {
     StageTimer timer(stats, "load");
+    static std::atomic<uint64_t> nextContentId{1};
     LoadedScene loaded;
     loaded.scene = scene;
+    loaded.contentId = nextContentId++;
     for (const ModelDesc& desc : scene.models) {
         PlacedModel placed;
         placed.visible = desc.visible;

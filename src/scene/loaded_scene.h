@@ -2,6 +2,8 @@
 // device, so loading and framing are testable on their own.
 #pragma once
 
+#include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "assets/model.h"
@@ -16,9 +18,19 @@ struct PlacedModel {
     bool visible = true;        // invisible models draw nothing but keep their lights and cameras
 };
 
+struct Bounds {
+    glm::vec3 lo{0.0f}, hi{0.0f};
+};
+
 struct LoadedScene {
     Scene scene;
     std::vector<PlacedModel> models;  // one per Scene::models entry, same order
+    // What the automatic camera frames when set (an animation frames all its frames at once, so
+    // the camera does not breathe); otherwise the visible models' current bounds.
+    std::optional<Bounds> framing;
+    // Identifies the loaded models' geometry and textures: a renderer keeps their upload while the
+    // id stays the same. Per-frame changes (poses, material factors) keep it; loadScene makes a new one.
+    uint64_t contentId = 0;
 };
 
 // Ceiling on the texture and geometry memory one scene may need on the device (textures with

@@ -3,12 +3,14 @@
 #pragma once
 
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
+#include <nlohmann/json_fwd.hpp>
 
 #include "assets/model.h"
 #include "image/tonemap.h"
@@ -88,6 +90,7 @@ struct CameraDesc {
     glm::vec3 target{0.0f};
     glm::vec3 up{0.0f, 1.0f, 0.0f};
     float fovDeg = 45.0f;  // vertical
+    float orbitDeg = 0.0f;  // turns the eye about the target around `up` (+: from +Z toward +X)
     float nearPlane = 0.0f, farPlane = 0.0f;  // 0 = derived from the scene bounds
     // Gltf mode: camera of models[model] by name or index.
     int model = 0;
@@ -122,6 +125,50 @@ struct RenderSettings {
     bool useGltfLights = true;
 };
 
+// The `animation` block (docs/scene-format.md, Animation): which frames exist and what changes
+// over them. Evaluated per frame by anim/frame_scene.h; nothing here needs a device.
+enum class TrackInterpolation { Step, Linear, Smooth, Ease };  // Smooth = Catmull-Rom
+enum class TurntableSubject { Camera, Models, Environment };
+
+struct TrackKey {
+    float frame = 0.0f;        // fractional frames allowed; "time" keys are stored as time × fps
+    std::vector<float> value;  // one number, or the components of an array value
+};
+
+struct TrackDesc {
+    std::string path;  // a --set path: "models[0].materials.Helmet.roughness"
+    TrackInterpolation interpolation = TrackInterpolation::Linear;
+    std::vector<TrackKey> keys;  // sorted by frame, at least one
+    bool arrayValue = false;     // values written as [..] (else a single number)
+    std::string where;           // "FILE:/animation/tracks/0" for error messages
+};
+
+struct TurntableDesc {
+    TurntableSubject subject = TurntableSubject::Camera;
+    float degrees = 360.0f;  // over `frames`: frame i turns degrees · i / frames
+};
+
+// Plays a glTF file's animations: `name` or `index`, or every animation of the model when neither.
+struct GltfAnimationRef {
+    int model = 0;
+    std::optional<std::string> name;
+    std::optional<int> index;
+    std::string where;
+};
+
+struct AnimationDesc {
+    bool present = false;      // the scene has an animation block
+    std::optional<int> frames; // absent: the glTF clips' length at fps (else 1)
+    float fps = 24.0f;
+    std::optional<TurntableDesc> turntable;
+    std::vector<TrackDesc> tracks;
+    std::vector<GltfAnimationRef> gltf;
+    // What tracks edit: the scene document (after --set) without its animation block, and the
+    // search paths it was resolved with.
+    std::shared_ptr<const nlohmann::json> document;
+    std::vector<std::filesystem::path> searchPaths;
+};
+
 struct Scene {
     int version = 1;
     std::filesystem::path sourceFile;  // empty for the built-in default scene
@@ -130,6 +177,7 @@ struct Scene {
     EnvironmentDesc environment;
     CameraDesc camera;
     RenderSettings render;
+    AnimationDesc animation;
     std::vector<std::filesystem::path> outputs;  // default outputs; command-line -o wins
 };
 

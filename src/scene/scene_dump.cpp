@@ -126,6 +126,43 @@ json cameraToJson(const CameraDesc& c) {
     json j = {{"fov", num(c.fovDeg)}, {"near", num(c.nearPlane)}, {"far", num(c.farPlane)}};
     if (c.mode == CameraMode::LookAt)
         j["position"] = vec(c.position), j["target"] = vec(c.target), j["up"] = vec(c.up);
+    if (c.orbitDeg != 0.0f) j["orbit"] = num(c.orbitDeg);
+    return j;
+}
+
+json animationToJson(const AnimationDesc& a) {
+    json j = {{"fps", num(a.fps)}};
+    if (a.frames) j["frames"] = *a.frames;
+    if (a.turntable)
+        j["turntable"] = {{"rotate", enumName(turntableSubjectNames(), a.turntable->subject)},
+                          {"degrees", num(a.turntable->degrees)}};
+    if (!a.tracks.empty()) {
+        j["tracks"] = json::array();
+        for (const TrackDesc& t : a.tracks) {
+            json keys = json::array();
+            for (const TrackKey& k : t.keys) {
+                std::vector<float> v = k.value;
+                json value = trackValueJson(t, v);
+                if (value.is_array())
+                    for (size_t i = 0; i < v.size(); ++i) value[i] = num(v[i]);
+                else value = num(v.front());
+                keys.push_back({{"frame", num(k.frame)}, {"value", value}});
+            }
+            j["tracks"].push_back({{"path", t.path},
+                                   {"interpolation", enumName(trackInterpolationNames(), t.interpolation)},
+                                   {"keys", keys}});
+        }
+    }
+    if (!a.gltf.empty()) {
+        j["gltf"] = json::array();
+        for (const GltfAnimationRef& g : a.gltf) {
+            json entry = {{"model", g.model}};
+            if (g.name) entry["animation"] = *g.name;
+            else if (g.index) entry["animation"] = *g.index;
+            else entry["animation"] = "all";
+            j["gltf"].push_back(entry);
+        }
+    }
     return j;
 }
 
@@ -164,6 +201,7 @@ json sceneToJson(const Scene& scene) {
     j["render"] = renderToJson(scene.render);
     j["output"] = json::array();
     for (const auto& o : scene.outputs) j["output"].push_back(o.string());
+    if (scene.animation.present) j["animation"] = animationToJson(scene.animation);
     return j;
 }
 

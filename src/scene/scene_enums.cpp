@@ -23,6 +23,21 @@ const EnumTable<IblMode>& iblModeNames() {
     return t;
 }
 
+const EnumTable<TrackInterpolation>& trackInterpolationNames() {
+    static const EnumTable<TrackInterpolation> t = {{TrackInterpolation::Step, "step"},
+                                                    {TrackInterpolation::Linear, "linear"},
+                                                    {TrackInterpolation::Smooth, "smooth"},
+                                                    {TrackInterpolation::Ease, "ease"}};
+    return t;
+}
+
+const EnumTable<TurntableSubject>& turntableSubjectNames() {
+    static const EnumTable<TurntableSubject> t = {{TurntableSubject::Camera, "camera"},
+                                                  {TurntableSubject::Models, "models"},
+                                                  {TurntableSubject::Environment, "environment"}};
+    return t;
+}
+
 const EnumTable<DebugView>& debugViewNames() {
     static const EnumTable<DebugView> t = {
         {DebugView::Final, "final"},         {DebugView::BaseColor, "basecolor"},

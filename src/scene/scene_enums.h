@@ -20,6 +20,8 @@ const EnumTable<IblMode>& iblModeNames();
 const EnumTable<DebugView>& debugViewNames();
 const EnumTable<ToneMapper>& toneMapperTable();
 const EnumTable<AlphaMode>& alphaModeNames();
+const EnumTable<TrackInterpolation>& trackInterpolationNames();
+const EnumTable<TurntableSubject>& turntableSubjectNames();
 
 template <typename E>
 std::optional<E> enumFromName(const EnumTable<E>& table, std::string_view name) {

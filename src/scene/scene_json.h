@@ -55,9 +55,19 @@ nlohmann::json sceneToJson(const Scene& scene);
 // removes the key; [+] appends. Creates missing objects. Throws InputError naming the assignment.
 void applySetOverride(nlohmann::json& doc, std::string_view assignment);
 
-// Applies a model's material overrides (by name or index) and loads replacement textures.
-// Throws InputError naming the override's JSON pointer and listing the model's material names.
+// A track key's value as the JSON the track's path receives (a number or an array).
+nlohmann::json trackValueJson(const TrackDesc& track, const std::vector<float>& value);
+
+// The material name that addresses every material of a model: "materials": {"*": {...}}.
+inline constexpr const char* kAllMaterials = "*";
+
+// Applies a model's material overrides (by name or index, "*" = all) and loads replacement
+// textures. Throws InputError naming the override's JSON pointer and listing the model's materials.
 void applyMaterialOverrides(Model& model, const std::vector<MaterialOverride>& overrides,
                             const std::filesystem::path& sceneFile);
+
+// Only the numeric/enum factors of the overrides, no textures: what an animation frame changes.
+void applyMaterialFactors(Model& model, const std::vector<MaterialOverride>& overrides,
+                          const std::filesystem::path& sceneFile);
 
 }  // namespace pbr

@@ -46,27 +46,54 @@ void replaceTexture(Model& model, TextureSlot& slot, const std::filesystem::path
 
 }  // namespace
 
+namespace {
+
+void applyFactors(Material& m, const MaterialOverride& o) {
+    if (o.baseColorFactor) m.baseColorFactor = *o.baseColorFactor;
+    if (o.metallicFactor) m.metallicFactor = *o.metallicFactor;
+    if (o.roughnessFactor) m.roughnessFactor = *o.roughnessFactor;
+    if (o.emissiveFactor) m.emissiveFactor = *o.emissiveFactor;
+    if (o.emissiveStrength) m.emissiveStrength = *o.emissiveStrength;
+    if (o.normalScale) m.normalScale = *o.normalScale;
+    if (o.occlusionStrength) m.occlusionStrength = *o.occlusionStrength;
+    if (o.alphaMode) m.alphaMode = *o.alphaMode;
+    if (o.alphaCutoff) m.alphaCutoff = *o.alphaCutoff;
+    if (o.doubleSided) m.doubleSided = *o.doubleSided;
+}
+
+// The materials an override addresses: one by name or index, or all of them for the name "*".
+std::vector<size_t> targets(const Model& model, const MaterialOverride& o, const std::string& where) {
+    if (o.name && *o.name == kAllMaterials && !o.index) {
+        std::vector<size_t> all(model.materials.size());
+        for (size_t i = 0; i < all.size(); ++i) all[i] = i;
+        return all;
+    }
+    return {size_t(findMaterial(model, o, where))};
+}
+
+}  // namespace
+
 void applyMaterialOverrides(Model& model, const std::vector<MaterialOverride>& overrides,
                             const std::filesystem::path& sceneFile) {
     for (const MaterialOverride& o : overrides) {
         const std::string where = o.where.empty() ? displayName(sceneFile) : o.where;
-        Material& m = model.materials[size_t(findMaterial(model, o, where))];
-        if (o.baseColorFactor) m.baseColorFactor = *o.baseColorFactor;
-        if (o.metallicFactor) m.metallicFactor = *o.metallicFactor;
-        if (o.roughnessFactor) m.roughnessFactor = *o.roughnessFactor;
-        if (o.emissiveFactor) m.emissiveFactor = *o.emissiveFactor;
-        if (o.emissiveStrength) m.emissiveStrength = *o.emissiveStrength;
-        if (o.normalScale) m.normalScale = *o.normalScale;
-        if (o.occlusionStrength) m.occlusionStrength = *o.occlusionStrength;
-        if (o.alphaMode) m.alphaMode = *o.alphaMode;
-        if (o.alphaCutoff) m.alphaCutoff = *o.alphaCutoff;
-        if (o.doubleSided) m.doubleSided = *o.doubleSided;
-        if (o.baseColorTexture) replaceTexture(model, m.baseColor, *o.baseColorTexture);
-        if (o.metallicRoughnessTexture)
-            replaceTexture(model, m.metallicRoughness, *o.metallicRoughnessTexture);
-        if (o.normalTexture) replaceTexture(model, m.normal, *o.normalTexture);
-        if (o.occlusionTexture) replaceTexture(model, m.occlusion, *o.occlusionTexture);
-        if (o.emissiveTexture) replaceTexture(model, m.emissive, *o.emissiveTexture);
+        for (size_t index : targets(model, o, where)) {
+            Material& m = model.materials[index];
+            applyFactors(m, o);
+            if (o.baseColorTexture) replaceTexture(model, m.baseColor, *o.baseColorTexture);
+            if (o.metallicRoughnessTexture) replaceTexture(model, m.metallicRoughness, *o.metallicRoughnessTexture);
+            if (o.normalTexture) replaceTexture(model, m.normal, *o.normalTexture);
+            if (o.occlusionTexture) replaceTexture(model, m.occlusion, *o.occlusionTexture);
+            if (o.emissiveTexture) replaceTexture(model, m.emissive, *o.emissiveTexture);
+        }
+    }
+}
+
+void applyMaterialFactors(Model& model, const std::vector<MaterialOverride>& overrides,
+                          const std::filesystem::path& sceneFile) {
+    for (const MaterialOverride& o : overrides) {
+        const std::string where = o.where.empty() ? displayName(sceneFile) : o.where;
+        for (size_t index : targets(model, o, where)) applyFactors(model.materials[index], o);
     }
 }
 

@@ -14,9 +14,9 @@ namespace {
 constexpr int kFormatVersion = 1;
 const std::vector<std::string> kTopKeys = {"version", "description", "models",      "lights",
                                            "environment", "ambient", "gltfLights", "camera",
-                                           "render",  "output"};
+                                           "render",  "output", "animation"};
 const std::vector<std::string> kCameraKeys = {"position", "target", "up",   "fov",
-                                              "near",     "far",    "gltf", "model"};
+                                              "near",     "far",    "gltf", "model", "orbit"};
 const std::vector<std::string> kRenderKeys = {"width", "height",   "msaa",    "ibl",  "samples",
                                               "iblDiffuse", "prefilterSamples", "exposure", "tonemap", "view",
                                               "background"};
@@ -24,7 +24,7 @@ const std::vector<std::string> kRenderKeys = {"width", "height",   "msaa",    "i
 void parseGltfCamera(ObjectReader& r, CameraDesc& c, const std::vector<ModelDesc>& models) {
     Diagnostics& d = r.diag;
     c.mode = CameraMode::Gltf;
-    for (const char* key : {"position", "target", "up", "fov", "near", "far"})
+    for (const char* key : {"position", "target", "up", "fov", "near", "far", "orbit"})
         if (r.get(key)) d.error(r.at(key), "'" + std::string(key) + "' cannot be combined with 'gltf' "
                                            "(the glTF camera defines it)");
     const json& g = *r.get("gltf");
@@ -102,6 +102,7 @@ CameraDesc parseCamera(ParseContext& ctx, const json& v, const std::string& ptr,
             d.error(r.get("up") ? r.at("up") : r.ptr, "up is parallel to the viewing direction");
     }
     r.number("fov", c.fovDeg, Range{0.0, 180.0, true, true});
+    r.number("orbit", c.orbitDeg, Range{-36000.0, 36000.0});
     r.number("near", c.nearPlane, kNonNegative);
     r.number("far", c.farPlane, kNonNegative);
     if (c.nearPlane > 0.0f && c.farPlane > 0.0f && c.farPlane <= c.nearPlane)
@@ -172,6 +173,14 @@ Scene parseScene(const json& doc, const fs::path& sourceFile, const SceneLoadOpt
     if (const json* c = r.get("camera")) scene.camera = parseCamera(ctx, *c, r.at("camera"), scene.models);
     if (const json* s = r.get("render")) parseRender(ctx, *s, r.at("render"), scene.render);
     if (const json* o = r.get("output")) parseOutputs(ctx, *o, r.at("output"), scene.outputs);
+    if (const json* a = r.get("animation")) {
+        scene.animation = parseAnimation(ctx, *a, r.at("animation"), scene.models);
+        json base = doc;
+        base.erase("animation");
+        scene.animation.document = std::make_shared<const json>(std::move(base));
+        scene.animation.searchPaths = options.searchPaths;
+        if (ctx.diag.problems.empty()) validateTracks(ctx, scene.animation, sourceFile);
+    }
     ctx.diag.throwIfAny();
     return scene;
 }

@@ -29,6 +29,13 @@ CameraDesc parseCamera(ParseContext& ctx, const json& v, const std::string& ptr,
                        const std::vector<ModelDesc>& models);
 void parseRender(ParseContext& ctx, const json& v, const std::string& ptr, RenderSettings& out);
 
+// scene_parse_animation.cpp
+AnimationDesc parseAnimation(ParseContext& ctx, const json& v, const std::string& ptr,
+                             const std::vector<ModelDesc>& models);
+// Applies every key of every track to animation.document and validates the result, reporting
+// problems at the key's pointer. Call once the rest of the scene is valid.
+void validateTracks(ParseContext& ctx, const AnimationDesc& animation, const std::filesystem::path& sourceFile);
+
 // Euler angles in degrees, applied X, then Y, then Z about the fixed world axes (R = Rz·Ry·Rx).
 glm::quat eulerXyzDegreesToQuat(const glm::vec3& degrees);
 
