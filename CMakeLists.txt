@@ -48,13 +48,14 @@ pbr_module(compare DEPS pbr_image nlohmann_json::nlohmann_json)
 pbr_module(assets DEPS pbr_image TinyGLTF::TinyGLTF glm::glm nlohmann_json::nlohmann_json)
 pbr_module(scene  DEPS pbr_assets nlohmann_json::nlohmann_json)
 pbr_module(environment DEPS pbr_scene pbr_image)
+pbr_module(anim   DEPS pbr_scene)
 pbr_module(gpu    DEPS pbr_core Vulkan::Vulkan)
 pbr_module(render DEPS pbr_gpu pbr_scene pbr_environment pbr_shaders)
 target_compile_definitions(pbr_scene PUBLIC
   PBRENDER_DEFAULT_ASSET_ROOT="${PBRENDER_ASSET_ROOT_NORMAL}")
 
 # Subcommands live in a library (src/cli/*_command.cpp) so tests can drive them; main.cpp is thin.
-pbr_module(cli    DEPS pbr_render pbr_compare CLI11::CLI11)
+pbr_module(cli    DEPS pbr_render pbr_compare pbr_anim CLI11::CLI11)
 add_executable(pbrender src/main.cpp)
 target_link_libraries(pbrender PRIVATE pbr_cli pbr_warnings)
 

@@ -31,6 +31,7 @@ pbr_test_suite(assets  DEPS pbr_assets)
 pbr_test_suite(scene   DEPS pbr_scene)
 pbr_test_suite(shading DEPS pbr_core glm::glm)
 pbr_test_suite(environment DEPS pbr_environment)
+pbr_test_suite(anim    DEPS pbr_anim pbr_assets)
 pbr_test_suite(render  DEPS pbr_render LABELS gpu)
 pbr_test_suite(cli     DEPS pbr_cli LABELS gpu NEEDS_EXE)
 

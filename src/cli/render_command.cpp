@@ -1,164 +1,26 @@
-// `pbrender render [SCENE] -o FILE...`: load a scene (or the built-in default), render it once,
-// write every requested output from that one image.
-#include <cstdio>
-#include <fstream>
+// `pbrender render [SCENE...] -o FILE...`: registers the options; batch_runner.cpp runs them (a
+// still is a batch of one frame).
 #include <memory>
 
-#include <nlohmann/json.hpp>
-
-#include "cli/aov.h"
+#include "cli/batch_runner.h"
 #include "cli/command.h"
-#include "cli/outputs.h"
-#include "core/atomic_file.h"
-#include "core/error.h"
-#include "core/log.h"
-#include "core/version.h"
-#include "environment/ibl_cache.h"
-#include "render/renderer.h"
-#include "scene/camera.h"
-#include "scene/scene_json.h"
+#include "cli/render_options.h"
 
 namespace pbr::cli {
-namespace {
-
-struct RenderArgs {
-    std::string scene;
-    std::vector<std::string> outputs;
-    std::vector<std::string> sets;
-    std::vector<std::string> searchPaths;
-    std::string device;
-    bool validate = false;
-    bool fullFloat = false;
-    bool dumpScene = false;
-    std::string statsFile;
-    std::string aov;
-    std::string cacheDir;
-    bool noCache = false;
-    // Shortcuts for --set render.KEY=VALUE (so they are validated like the scene file).
-    std::optional<int> width, height, msaa, samples;
-    std::optional<float> exposure;
-    std::string tonemap, ibl, view;
-};
-
-void addShortcut(std::vector<std::string>& sets, const char* key, const std::string& value) {
-    sets.push_back(std::string("render.") + key + "=" + value);
-}
-
-std::vector<std::string> allSets(const RenderArgs& a) {
-    std::vector<std::string> sets = a.sets;
-    if (a.width) addShortcut(sets, "width", std::to_string(*a.width));
-    if (a.height) addShortcut(sets, "height", std::to_string(*a.height));
-    if (a.msaa) addShortcut(sets, "msaa", std::to_string(*a.msaa));
-    if (a.samples) addShortcut(sets, "samples", std::to_string(*a.samples));
-    if (a.exposure) addShortcut(sets, "exposure", nlohmann::json(*a.exposure).dump());
-    if (!a.tonemap.empty()) addShortcut(sets, "tonemap", nlohmann::json(a.tonemap).dump());
-    if (!a.ibl.empty()) addShortcut(sets, "ibl", nlohmann::json(a.ibl).dump());
-    if (!a.view.empty()) addShortcut(sets, "view", nlohmann::json(a.view).dump());
-    return sets;
-}
-
-Scene resolveScene(const RenderArgs& a) {
-    SceneLoadOptions options;
-    options.sets = allSets(a);
-    for (const auto& p : a.searchPaths) options.searchPaths.emplace_back(p);
-    if (a.scene.empty()) return applySetsToScene(defaultScene(), options);
-    return loadSceneFile(a.scene, options);
-}
-
-void writeStats(const std::filesystem::path& file, const RenderStats& stats) {
-    nlohmann::json j;
-    j["version"] = std::string(version());
-    j["device"] = stats.device;
-    j["width"] = stats.width;
-    j["height"] = stats.height;
-    j["msaa"] = stats.msaa;
-    j["triangles"] = stats.triangles;
-    j["drawCalls"] = stats.drawCalls;
-    j["textures"] = stats.textures;
-    j["iblCache"] = stats.iblCache;
-    j["sceneDeviceBytes"] = stats.deviceBytes;
-    j["peakResidentBytes"] = peakResidentBytes();
-    for (const auto& [stage, ms] : stats.stageMs) j["stagesMs"][stage] = ms;
-    j["totalMs"] = stats.totalMs();
-    writeAtomically(file, [&](const std::filesystem::path& temp) {
-        std::ofstream out(temp);
-        out << j.dump(2) << "\n";
-        if (!out) throw InputError(file.string(), "cannot write stats file");
-    });
-}
-
-// The scene as recorded in output metadata: relative to the working folder where possible, so
-// images made in a checkout do not carry machine paths.
-std::string sceneLabel(const Scene& scene) {
-    if (scene.sourceFile.empty()) return "builtin:default";
-    std::error_code ec;
-    const std::filesystem::path relative = scene.sourceFile.lexically_proximate(std::filesystem::current_path(ec));
-    return (ec ? scene.sourceFile : relative).string();
-}
-
-int runRender(const RenderArgs& a) {
-    RenderStats stats;
-    StageTimer parseTimer(stats, "parse");
-    const Scene scene = resolveScene(a);
-    parseTimer.stop();
-    if (a.dumpScene) {
-        std::printf("%s\n", sceneToJson(scene).dump(2).c_str());
-        return kExitOk;
-    }
-    std::vector<std::filesystem::path> outputs(a.outputs.begin(), a.outputs.end());
-    if (outputs.empty()) outputs = scene.outputs;
-    checkOutputs(outputs);
-    if (!a.statsFile.empty()) checkWritable(a.statsFile);
-
-    const std::vector<DebugView> aovs = a.aov.empty() ? std::vector<DebugView>{} : parseAovList(a.aov);
-    const std::filesystem::path cacheDir = a.noCache ? std::filesystem::path()
-                                           : a.cacheDir.empty() ? defaultCacheDir()
-                                                                : std::filesystem::path(a.cacheDir);
-
-    StageTimer deviceTimer(stats, "device");
-    Renderer renderer(GpuOptions{.deviceSelector = a.device, .validate = a.validate}, cacheDir);
-    deviceTimer.stop();
-    renderer.checkSupported(scene.render);
-    const LoadedScene loaded = loadScene(scene, stats);
-    std::vector<DebugView> views = {scene.render.view};
-    views.insert(views.end(), aovs.begin(), aovs.end());
-    std::vector<Image> images = renderer.renderViews(loaded, views, stats);
-    const Image image = std::move(images.front());
-
-    StageTimer encodeTimer(stats, "encode");
-    OutputSettings settings;
-    std::optional<AovImage> withAovs;
-    if (!aovs.empty()) {
-        withAovs = combineAovs(image, aovs, std::vector<Image>(images.begin() + 1, images.end()),
-                               computeCamera(loaded, float(scene.render.width) / float(scene.render.height)));
-        settings.exr.channelNames = withAovs->names;
-    }
-    settings.exr.fullFloat = a.fullFloat;
-    settings.display = {scene.render.exposureEV, scene.render.toneMapper};
-    settings.metadata = {{"Software", "pbrender " + std::string(version())},
-                         {"pbrender:version", std::string(version())},
-                         {"pbrender:device", renderer.device().name},
-                         {"pbrender:driver", renderer.device().driverInfo},
-                         {"pbrender:scene", sceneLabel(scene)}};
-    writeOutputs(outputs, image, withAovs ? &withAovs->image : nullptr, settings);
-    encodeTimer.stop();
-
-    log::info(stats.summaryLine());
-    for (const auto& path : outputs) log::info("wrote " + path.string());
-    if (!a.statsFile.empty()) writeStats(a.statsFile, stats);
-    return kExitOk;
-}
-
-}  // namespace
 
 Command registerRenderCommand(CLI::App& parent) {
     auto args = std::make_shared<RenderArgs>();
-    auto* sub = parent.add_subcommand("render", "Render a scene file (or the built-in sphere grid) to EXR/PNG");
-    sub->add_option("scene", args->scene, "Scene JSON file (docs/scene-format.md); omitted: the built-in default scene")
+    auto* sub = parent.add_subcommand("render", "Render scene files (or the built-in sphere grid) to EXR/PNG: stills, "
+                                                "animations, turntables and sweeps");
+    sub->add_option("scene", args->scenes,
+                    "Scene JSON files (docs/scene-format.md); several share one device, pipelines, uploads and IBL; "
+                    "omitted: the built-in default scene")
         ->check(CLI::ExistingFile);
     sub->add_option("-o,--output", args->outputs,
                     "Output file, repeatable; by extension: .exr linear radiance (half; --float for 32-bit), "
-                    ".png 8-bit sRGB after exposure and tone mapping");
+                    ".png 8-bit sRGB after exposure and tone mapping. For several frames a pattern: "
+                    "frames/helmet_####.png (#### = zero-padded frame number, %04d also accepted); "
+                    "{scene} = the scene file's name");
     sub->add_option("--set", args->sets, "Override a scene value, repeatable: PATH=VALUE, e.g. camera.fov=30");
     sub->add_option("--search-path", args->searchPaths, "Extra folder to resolve relative scene paths in, repeatable");
     sub->add_option("--width", args->width, "Image width in pixels (render.width)");
@@ -173,14 +35,28 @@ Command registerRenderCommand(CLI::App& parent) {
     sub->add_flag("--validate", args->validate, "Enable Vulkan validation; any validation message fails the render");
     sub->add_flag("--float", args->fullFloat, "Write EXR as 32-bit float instead of half");
     sub->add_flag("--dump-scene", args->dumpScene, "Print the fully resolved scene as JSON on stdout and exit");
-    sub->add_option("--stats", args->statsFile, "Write per-stage timings and counts as JSON");
+    sub->add_option("--stats", args->statsFile,
+                    "Write timings and counts as JSON: set-up stages, and per frame render/readback/encode/wait");
     sub->add_option("--aov", args->aov,
                     "Extra EXR channels, comma-separated debug views, e.g. basecolor,normal,depth "
                     "(normal → N.X/Y/Z in [-1,1], depth → Z in scene units, others → VIEW.R/G/B)");
     sub->add_option("--cache-dir", args->cacheDir,
                     "Folder of the pre-computed IBL cache (default: $XDG_CACHE_HOME/pbrender or ~/.cache/pbrender)");
     sub->add_flag("--no-cache", args->noCache, "Neither read nor write the IBL cache");
-    return {sub, [args] { return runRender(*args); }};
+    // Batch: docs/batch.md.
+    sub->add_option("--frames", args->frames,
+                    "Frames to render: A-B or A-B:STEP (inclusive, 0-based; default: every frame of the animation)");
+    sub->add_option("--frame", args->frame, "Render only frame N of the animation");
+    sub->add_option("--shard", args->shard,
+                    "I/N: render the I-th of N contiguous, disjoint parts of the frame set (1-based), "
+                    "e.g. --shard $((SLURM_ARRAY_TASK_ID+1))/$SLURM_ARRAY_TASK_COUNT");
+    sub->add_flag("--skip-existing", args->skipExisting,
+                  "Skip frames whose output files all exist (resume an interrupted batch; files are written atomically)");
+    sub->add_option("--video", args->video,
+                    "Also encode the frames to FILE.mp4 with ffmpeg (H.264, yuv420p, the animation's fps)");
+    sub->add_option("--progress-every", args->progressEvery,
+                    "When stderr is not a terminal, print a progress line every N frames (default 1; -q: none)");
+    return {sub, [args] { return runBatch(*args); }};
 }
 
 }  // namespace pbr::cli

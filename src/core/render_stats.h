@@ -16,6 +16,7 @@ struct RenderStats {
     size_t textures = 0;
     std::string device;
     size_t deviceBytes = 0;  // textures + geometry of the scene
+    size_t textureUploads = 0;  // textures uploaded by this render (0 when the upload was reused)
     std::string iblCache = "off";  // "hit", "miss", "off" (no disk cache) or "reused" (in-process)
 
     void add(const std::string& stage, double ms);

@@ -13,7 +13,8 @@ vk::ClearColorValue clearColor(const RenderSettings& r) {
 }  // namespace
 
 void recordForwardPass(const vk::raii::CommandBuffer& cmd, const FrameTargets& t, const Pipelines& pipes,
-                       vk::DescriptorSet frameSet, std::span<const Draw> draws, const RenderSettings& r) {
+                       vk::DescriptorSet frameSet, std::span<const Draw> draws, const RenderSettings& r,
+                       vk::Buffer readback) {
     const vk::Extent2D extent = t.extent;
     const vk::SampleCountFlagBits samples = t.samples;
     const bool msaa = samples != vk::SampleCountFlagBits::e1;
@@ -64,7 +65,7 @@ void recordForwardPass(const vk::raii::CommandBuffer& cmd, const FrameTargets& t
     cmd.endRendering();
     const gpu::Image& result = t.result();
     gpu::transition(cmd, result, vk::ImageLayout::eColorAttachmentOptimal, vk::ImageLayout::eTransferSrcOptimal);
-    cmd.copyImageToBuffer(*result.image, vk::ImageLayout::eTransferSrcOptimal, *t.readback.buffer,
+    cmd.copyImageToBuffer(*result.image, vk::ImageLayout::eTransferSrcOptimal, readback,
                           vk::BufferImageCopy{.imageSubresource = {vk::ImageAspectFlagBits::eColor, 0, 0, 1},
                                               .imageExtent = {extent.width, extent.height, 1}});
 }

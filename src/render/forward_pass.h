@@ -12,6 +12,7 @@
 namespace pbr {
 
 void recordForwardPass(const vk::raii::CommandBuffer& cmd, const FrameTargets& targets, const Pipelines& pipes,
-                       vk::DescriptorSet frameSet, std::span<const Draw> draws, const RenderSettings& settings);
+                       vk::DescriptorSet frameSet, std::span<const Draw> draws, const RenderSettings& settings,
+                       vk::Buffer readback);
 
 }  // namespace pbr

@@ -21,8 +21,6 @@ FrameTargets::FrameTargets(const gpu::Context& ctx, vk::Extent2D size, vk::Sampl
         resolved = gpu::createImage(ctx, {.format = kColorFormat,
                                           .extent = extent,
                                           .usage = Usage::eColorAttachment | Usage::eTransferSrc});
-    readback = gpu::createHostBuffer(ctx, vk::DeviceSize(extent.width) * extent.height * 16,
-                                     vk::BufferUsageFlagBits::eTransferDst);
 }
 
 }  // namespace pbr

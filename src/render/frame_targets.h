@@ -1,5 +1,6 @@
-// The offscreen attachments of one frame size: MSAA colour + depth, the single-sample resolve
-// target, and a host buffer the result is copied into. Reused while the size stays the same.
+// The offscreen attachments of one frame size: MSAA colour + depth and the single-sample resolve
+// target. Reused while the size stays the same. (Readback buffers live apart, per batch slot, so
+// rebuilding targets never frees a buffer an encoder is still reading.)
 #pragma once
 
 #include "gpu/resources.h"
@@ -14,7 +15,6 @@ struct FrameTargets {
     gpu::Image color;    // samples > 1: multisampled, resolved into `resolved`
     gpu::Image depth;
     gpu::Image resolved; // single-sample result (the colour target itself when samples == 1)
-    gpu::Buffer readback;
 
     const gpu::Image& result() const { return samples == vk::SampleCountFlagBits::e1 ? color : resolved; }
 };

@@ -1,7 +1,9 @@
 #include "render/gpu_scene.h"
 
+#include <algorithm>
 #include <cstring>
 #include <map>
+#include <set>
 
 #include "shared/gpu_types.h"
 
@@ -91,32 +93,66 @@ DefaultTextures::DefaultTextures(gpu::Context& ctx) {
     clampSampler = createSampler(ctx, Sampler{.mipmaps = false, .wrapS = Wrap::ClampToEdge, .wrapT = Wrap::ClampToEdge});
 }
 
+std::string gpuModelKey(const ModelDesc& desc) {
+    std::string key = desc.builtin.empty() ? "file:" + desc.path.string() : "builtin:" + desc.builtin;
+    for (const MaterialOverride& m : desc.materials) {
+        const std::optional<std::filesystem::path>* textures[] = {&m.baseColorTexture, &m.metallicRoughnessTexture,
+                                                                  &m.normalTexture, &m.occlusionTexture,
+                                                                  &m.emissiveTexture};
+        std::string part;
+        for (const auto* t : textures) part += "|" + (*t ? (*t)->string() : std::string());
+        if (part.find_first_not_of('|') == std::string::npos) continue;  // factors only: same device data
+        key += "\n" + (m.name ? "name:" + *m.name : "index:" + std::to_string(m.index.value_or(-1))) + part;
+    }
+    return key;
+}
+
+namespace {
+
+std::shared_ptr<GpuModel> uploadGeometry(gpu::Context& ctx, const Model& model) {
+    auto gpuModel = std::make_shared<GpuModel>();
+    for (const Mesh& mesh : model.meshes) {
+        auto& prims = gpuModel->meshes.emplace_back();
+        for (const Primitive& prim : mesh.primitives) {
+            if (prim.indices.empty()) {
+                prims.emplace_back();
+                continue;
+            }
+            prims.emplace_back(gpu::createHostBuffer(ctx, bytesOf(prim.vertices), vk::BufferUsageFlagBits::eVertexBuffer),
+                               gpu::createHostBuffer(ctx, bytesOf(prim.indices), vk::BufferUsageFlagBits::eIndexBuffer));
+        }
+    }
+    return gpuModel;
+}
+
+const Material& materialOf(const Model& model, int index) {
+    static const Material defaultMaterial;  // glTF default: white, metallic 1, roughness 1
+    return index >= 0 ? model.materials[size_t(index)] : defaultMaterial;
+}
+
+}  // namespace
+
 GpuScene uploadScene(gpu::Context& ctx, const Pipelines& pipelines, const DefaultTextures& defaults,
-                     const LoadedScene& scene) {
+                     const LoadedScene& scene, std::map<std::string, std::shared_ptr<GpuModel>>& modelCache) {
     GpuScene gpuScene;
-    const Material defaultMaterial;  // glTF default: white, metallic 1, roughness 1
+    for (size_t mi = 0; mi < scene.models.size(); ++mi) {
+        const std::string key = gpuModelKey(scene.scene.models[mi]);
+        auto it = modelCache.find(key);
+        if (it == modelCache.end()) it = modelCache.emplace(key, uploadGeometry(ctx, scene.models[mi].model)).first;
+        gpuScene.models.push_back(it->second);
+    }
 
-    // One material set per (model, material, tangent presence); the default material last.
-    struct MaterialKey {
-        size_t model;
-        int material;
-        bool tangents;
-        auto operator<=>(const MaterialKey&) const = default;
-    };
-    std::map<MaterialKey, size_t> setIndex;
-    std::vector<std::pair<MaterialKey, const Material*>> materialList;
-
+    // One material set per (model, material, tangent presence).
     for (size_t mi = 0; mi < scene.models.size(); ++mi) {
         if (!scene.models[mi].visible) continue;
-        const Model& model = scene.models[mi].model;
-        for (const Mesh& mesh : model.meshes)
+        for (const Mesh& mesh : scene.models[mi].model.meshes)
             for (const Primitive& prim : mesh.primitives) {
-                const MaterialKey key{mi, prim.material, prim.hasTangents};
-                if (setIndex.emplace(key, materialList.size()).second)
-                    materialList.emplace_back(key, prim.material >= 0 ? &model.materials[prim.material] : &defaultMaterial);
+                const GpuScene::MaterialKey key{mi, prim.material, prim.hasTangents};
+                if (gpuScene.materialIndex.emplace(key, gpuScene.materials.size()).second)
+                    gpuScene.materials.push_back(key);
             }
     }
-    const uint32_t setCount = uint32_t(std::max<size_t>(materialList.size(), 1));
+    const uint32_t setCount = uint32_t(std::max<size_t>(gpuScene.materials.size(), 1));
     const std::array poolSizes = {
         vk::DescriptorPoolSize{vk::DescriptorType::eUniformBuffer, setCount},
         vk::DescriptorPoolSize{vk::DescriptorType::eCombinedImageSampler, setCount * Bindings::kTextureSlots}};
@@ -125,45 +161,50 @@ GpuScene uploadScene(gpu::Context& ctx, const Pipelines& pipelines, const Defaul
                                                        .poolSizeCount = uint32_t(poolSizes.size()),
                                                        .pPoolSizes = poolSizes.data()});
 
-    // Material uniforms, one aligned slice each.
+    // Material uniforms, one aligned slice each, rewritten every frame by refreshScene.
     const vk::DeviceSize align = ctx.physicalDevice().getProperties().limits.minUniformBufferOffsetAlignment;
-    const vk::DeviceSize stride = (sizeof(shader::MaterialUniforms) + align - 1) / align * align;
-    gpuScene.buffers.push_back(gpu::createHostBuffer(ctx, stride * setCount, vk::BufferUsageFlagBits::eUniformBuffer));
-    const gpu::Buffer& uniforms = gpuScene.buffers.back();
+    gpuScene.materialStride = (sizeof(shader::MaterialUniforms) + align - 1) / align * align;
+    gpuScene.materialUniforms =
+        gpu::createHostBuffer(ctx, gpuScene.materialStride * setCount, vk::BufferUsageFlagBits::eUniformBuffer);
 
-    // Textures per (model, image, sRGB) and samplers per (model, sampler).
-    std::map<std::tuple<size_t, int, bool>, size_t> textureIndex;
-    std::map<std::pair<size_t, int>, size_t> samplerIndex;
+    // Textures per (image, sRGB) and samplers per glTF sampler, in the model's shared GpuModel.
+    std::map<const GpuModel*, std::set<std::pair<int, bool>>> used;
     auto textureFor = [&](size_t mi, const TextureSlot& slot, bool srgb) -> std::pair<vk::ImageView, vk::Sampler> {
         if (!slot.present()) return {*defaults.white.view, *defaults.sampler};
         const Model& model = scene.models[mi].model;
-        auto [it, fresh] = textureIndex.emplace(std::tuple{mi, slot.image, srgb}, gpuScene.textures.size());
-        if (fresh) gpuScene.textures.push_back(uploadTexture(ctx, model.images[slot.image], srgb));
+        GpuModel& gm = *gpuScene.models[mi];
+        auto it = gm.textures.find({slot.image, srgb});
+        if (it == gm.textures.end()) {
+            it = gm.textures.emplace(std::pair{slot.image, srgb}, uploadTexture(ctx, model.images[size_t(slot.image)], srgb)).first;
+            ++gpuScene.textureUploads;
+        }
+        used[&gm].insert({slot.image, srgb});
         vk::Sampler sampler = *defaults.sampler;
         if (slot.sampler >= 0) {
-            auto [sit, sfresh] = samplerIndex.emplace(std::pair{mi, slot.sampler}, gpuScene.samplers.size());
-            if (sfresh) gpuScene.samplers.push_back(createSampler(ctx, model.samplers[slot.sampler]));
-            sampler = *gpuScene.samplers[sit->second];
+            auto sit = gm.samplers.find(slot.sampler);
+            if (sit == gm.samplers.end())
+                sit = gm.samplers.emplace(slot.sampler, createSampler(ctx, model.samplers[size_t(slot.sampler)])).first;
+            sampler = *sit->second;
         }
-        return {*gpuScene.textures[it->second].view, sampler};
+        return {*it->second.view, sampler};
     };
 
     std::vector<vk::DescriptorSetLayout> layouts(setCount, *pipelines.materialLayout);
     gpuScene.materialSets = ctx.device().allocateDescriptorSets(
         {.descriptorPool = *gpuScene.pool, .descriptorSetCount = setCount, .pSetLayouts = layouts.data()});
-    for (size_t i = 0; i < materialList.size(); ++i) {
-        const auto& [key, material] = materialList[i];
-        const shader::MaterialUniforms u = materialUniforms(*material, key.tangents);
-        std::memcpy(static_cast<std::byte*>(uniforms.mapped) + i * stride, &u, sizeof u);
-        const TextureSlot* slots[] = {&material->baseColor, &material->metallicRoughness, &material->normal,
-                                      &material->occlusion, &material->emissive};
+    for (size_t i = 0; i < gpuScene.materials.size(); ++i) {
+        const GpuScene::MaterialKey& key = gpuScene.materials[i];
+        const Material& material = materialOf(scene.models[key.model].model, key.material);
+        const TextureSlot* slots[] = {&material.baseColor, &material.metallicRoughness, &material.normal,
+                                      &material.occlusion, &material.emissive};
         const bool srgb[] = {true, false, false, false, true};
         std::array<vk::DescriptorImageInfo, Bindings::kTextureSlots> images;
         for (int s = 0; s < 5; ++s) {
             auto [view, sampler] = textureFor(key.model, *slots[s], srgb[s]);
-            images[s] = {.sampler = sampler, .imageView = view, .imageLayout = vk::ImageLayout::eShaderReadOnlyOptimal};
+            images[size_t(s)] = {.sampler = sampler, .imageView = view, .imageLayout = vk::ImageLayout::eShaderReadOnlyOptimal};
         }
-        const vk::DescriptorBufferInfo bufferInfo{.buffer = *uniforms.buffer, .offset = i * stride,
+        const vk::DescriptorBufferInfo bufferInfo{.buffer = *gpuScene.materialUniforms.buffer,
+                                                  .offset = i * gpuScene.materialStride,
                                                   .range = sizeof(shader::MaterialUniforms)};
         const std::array writes = {
             vk::WriteDescriptorSet{.dstSet = *gpuScene.materialSets[i], .dstBinding = Bindings::kMaterialUniforms,
@@ -175,32 +216,36 @@ GpuScene uploadScene(gpu::Context& ctx, const Pipelines& pipelines, const Defaul
                                    .pImageInfo = images.data()}};
         ctx.device().updateDescriptorSets(writes, {});
     }
+    for (const auto& [model, textures] : used) gpuScene.textures += textures.size();
+    refreshScene(gpuScene, scene);
+    return gpuScene;
+}
 
-    // Geometry: one vertex and index buffer per primitive, shared by its instances.
+void refreshScene(GpuScene& gpuScene, const LoadedScene& scene) {
+    for (size_t i = 0; i < gpuScene.materials.size(); ++i) {
+        const GpuScene::MaterialKey& key = gpuScene.materials[i];
+        const shader::MaterialUniforms u = materialUniforms(materialOf(scene.models[key.model].model, key.material), key.tangents);
+        std::memcpy(static_cast<std::byte*>(gpuScene.materialUniforms.mapped) + i * gpuScene.materialStride, &u, sizeof u);
+    }
+    gpuScene.draws.clear();
+    gpuScene.triangles = 0;
     for (size_t mi = 0; mi < scene.models.size(); ++mi) {
         const PlacedModel& placed = scene.models[mi];
         if (!placed.visible) continue;
-        std::vector<std::vector<std::pair<size_t, size_t>>> meshBuffers(placed.model.meshes.size());
+        const GpuModel& gm = *gpuScene.models[mi];
         for (const MeshInstance& inst : placed.model.instances) {
-            const Mesh& mesh = placed.model.meshes[inst.mesh];
-            auto& bufs = meshBuffers[inst.mesh];
-            if (bufs.empty()) {
-                for (const Primitive& prim : mesh.primitives) {
-                    gpuScene.buffers.push_back(gpu::createHostBuffer(ctx, bytesOf(prim.vertices), vk::BufferUsageFlagBits::eVertexBuffer));
-                    gpuScene.buffers.push_back(gpu::createHostBuffer(ctx, bytesOf(prim.indices), vk::BufferUsageFlagBits::eIndexBuffer));
-                    bufs.emplace_back(gpuScene.buffers.size() - 2, gpuScene.buffers.size() - 1);
-                }
-            }
+            const Mesh& mesh = placed.model.meshes[size_t(inst.mesh)];
             const glm::mat4 world = placed.transform * inst.world;
             for (size_t p = 0; p < mesh.primitives.size(); ++p) {
                 const Primitive& prim = mesh.primitives[p];
                 if (prim.indices.empty()) continue;
-                const Material& mat = prim.material >= 0 ? placed.model.materials[prim.material] : defaultMaterial;
+                const Material& mat = materialOf(placed.model, prim.material);
+                const auto& buffers = gm.meshes[size_t(inst.mesh)][p];
                 Draw draw;
-                draw.vertices = *gpuScene.buffers[bufs[p].first].buffer;
-                draw.indices = *gpuScene.buffers[bufs[p].second].buffer;
+                draw.vertices = *buffers.first.buffer;
+                draw.indices = *buffers.second.buffer;
                 draw.indexCount = uint32_t(prim.indices.size());
-                draw.material = *gpuScene.materialSets[setIndex.at({mi, prim.material, prim.hasTangents})];
+                draw.material = *gpuScene.materialSets[gpuScene.materialIndex.at({mi, prim.material, prim.hasTangents})];
                 draw.constants = {world, normalMatrixFor(world)};
                 draw.blend = mat.alphaMode == AlphaMode::Blend;
                 draw.doubleSided = mat.doubleSided;
@@ -212,7 +257,6 @@ GpuScene uploadScene(gpu::Context& ctx, const Pipelines& pipelines, const Defaul
         }
     }
     std::stable_partition(gpuScene.draws.begin(), gpuScene.draws.end(), [](const Draw& d) { return !d.blend; });
-    return gpuScene;
 }
 
 }  // namespace pbr

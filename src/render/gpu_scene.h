@@ -1,6 +1,16 @@
-// A loaded scene's geometry, textures and materials on the device, plus the draw list.
+// A loaded scene on the device. Split by how often each part changes:
+// - GpuModel: one model's vertex/index buffers, textures and samplers — uploaded once and shared
+//   by every scene and frame that uses the same model (same file, same texture overrides);
+// - GpuScene: the scene's material descriptor sets and material-uniform buffer, built once per
+//   LoadedScene::contentId;
+// - refreshScene: per frame, rewrites the material uniforms and the draw list (world matrices)
+//   from the LoadedScene's current values. No texture or geometry is touched.
 #pragma once
 
+#include <map>
+#include <memory>
+#include <string>
+#include <tuple>
 #include <vector>
 
 #include "gpu/resources.h"
@@ -21,14 +31,34 @@ struct Draw {
     glm::vec3 center{0.0f};  // world-space centre, for back-to-front sorting of blended draws
 };
 
+struct GpuModel {
+    std::vector<std::vector<std::pair<gpu::Buffer, gpu::Buffer>>> meshes;  // [mesh][primitive]: vertices, indices
+    std::map<std::pair<int, bool>, gpu::Image> textures;                  // (image, sRGB)
+    std::map<int, vk::raii::Sampler> samplers;                             // by glTF sampler index
+    size_t textureUploads = 0;
+};
+
+// What makes two scenes' models the same on the device: file (or builtin) and texture overrides.
+std::string gpuModelKey(const ModelDesc& desc);
+
 struct GpuScene {
-    std::vector<gpu::Buffer> buffers;
-    std::vector<gpu::Image> textures;
-    std::vector<vk::raii::Sampler> samplers;
+    struct MaterialKey {
+        size_t model;
+        int material;
+        bool tangents;
+        auto operator<=>(const MaterialKey&) const = default;
+    };
+    std::vector<std::shared_ptr<GpuModel>> models;  // one per LoadedScene::models entry
+    std::vector<MaterialKey> materials;             // one descriptor set and uniform slice each
+    std::map<MaterialKey, size_t> materialIndex;
+    gpu::Buffer materialUniforms;
+    vk::DeviceSize materialStride = 0;
     vk::raii::DescriptorPool pool = nullptr;
     std::vector<vk::raii::DescriptorSet> materialSets;
-    std::vector<Draw> draws;  // opaque and masked first, then blended (unsorted)
+    std::vector<Draw> draws;  // opaque and masked first, then blended (unsorted); set by refreshScene
     size_t triangles = 0;
+    size_t textures = 0;        // distinct textures the scene samples
+    size_t textureUploads = 0;  // textures uploaded for this scene (0 when all were shared)
 };
 
 // Shared fallbacks for absent texture slots.
@@ -39,7 +69,12 @@ struct DefaultTextures {
     vk::raii::Sampler clampSampler = nullptr;  // clamp-to-edge, bilinear (lookup tables)
 };
 
+// Builds the scene's device state, taking models from `modelCache` (by gpuModelKey) where present
+// and adding the ones it uploads. Then refreshScene.
 GpuScene uploadScene(gpu::Context& ctx, const Pipelines& pipelines, const DefaultTextures& defaults,
-                     const LoadedScene& scene);
+                     const LoadedScene& scene, std::map<std::string, std::shared_ptr<GpuModel>>& modelCache);
+
+// Per frame: material uniforms from the models' current materials, draws from their transforms.
+void refreshScene(GpuScene& gpuScene, const LoadedScene& scene);
 
 }  // namespace pbr

@@ -53,6 +53,25 @@ struct Renderer::Impl {
     std::optional<FrameTargets> targets;
     gpu::Buffer frameUniforms;
     vk::raii::DescriptorPool framePool = nullptr;
+    std::optional<vk::raii::DescriptorSets> frameSets;
+    std::tuple<const GpuEnvironment*, const Pipelines*, const gpu::Image*> frameSetFor{};  // what frameSets point at
+    std::array<gpu::Buffer, kSlots> readback;
+    // The uploaded scene (for LoadedScene::contentId == uploadedId) and the device models it uses.
+    std::optional<GpuScene> uploaded;
+    uint64_t uploadedId = 0;
+    const Pipelines* uploadedPipes = nullptr;
+    std::map<std::string, std::shared_ptr<GpuModel>> modelCache;
+
+    void prepareEnvironment(const LoadedScene& loaded, RenderStats& stats);
+    const GpuScene& prepareScene(const LoadedScene& loaded, const Pipelines& pipes, RenderStats& stats);
+    vk::DescriptorSet frameSet(const Pipelines& pipes, const gpu::Image& lut);
+    const gpu::Buffer& readbackFor(int slot, vk::Extent2D extent);
+    // Records and submits one view of the frame into `slot`, waits for the device.
+    void renderView(const LoadedScene& loaded, const Pipelines& pipes, const shader::FrameUniforms& uniforms,
+                    DebugView view, std::span<const Draw> draws, int slot, RenderStats& stats);
+    // Everything of one frame; `copies` (if given) receives each view's image.
+    Pixels renderFrame(const LoadedScene& loaded, std::span<const DebugView> views, int slot, RenderStats& stats,
+                       std::vector<Image>* copies);
 };
 
 namespace {
@@ -133,56 +152,62 @@ void Renderer::checkSupported(const RenderSettings& settings) const {
                                                     " exceeds the device limit of " + std::to_string(limit));
 }
 
-std::vector<Image> Renderer::renderViews(const LoadedScene& loaded, std::span<const DebugView> views,
-                                         RenderStats& stats) {
-    Impl& s = *impl_;
+void Renderer::Impl::prepareEnvironment(const LoadedScene& loaded, RenderStats& stats) {
+    StageTimer timer(stats, "environment");
     const RenderSettings& r = loaded.scene.render;
-    checkSupported(r);
-    const auto samples = vk::SampleCountFlagBits(r.msaa);
-    const vk::Extent2D extent{uint32_t(r.width), uint32_t(r.height)};
-
-    {
-        StageTimer timer(stats, "environment");
-        const EnvironmentRequest request{.desc = loaded.scene.environment,
-                                         .splitSum = r.ibl == IblMode::SplitSum,
-                                         .prefilterSamples = r.prefilterSamples};
-        if (!s.environment || !satisfies(*s.environment, request)) {
-            s.environment.reset();
-            s.environment = prepareEnvironment(s.ctx, s.precompute(), s.iblCache ? &*s.iblCache : nullptr, request);
-            stats.iblCache = !s.iblCache ? "off" : s.environment->cacheHit ? "hit" : "miss";
-        } else {
-            stats.iblCache = "reused";
-        }
-        if (request.splitSum) s.lut();  // built once per process
+    const EnvironmentRequest request{.desc = loaded.scene.environment,
+                                     .splitSum = r.ibl == IblMode::SplitSum,
+                                     .prefilterSamples = r.prefilterSamples};
+    if (!environment || !satisfies(*environment, request)) {
+        frameSets.reset();  // points at the old environment
+        environment.reset();
+        environment = pbr::prepareEnvironment(ctx, precompute(), iblCache ? &*iblCache : nullptr, request);
+        stats.iblCache = !iblCache ? "off" : environment->cacheHit ? "hit" : "miss";
+    } else {
+        stats.iblCache = "reused";
     }
-    const GpuEnvironment& env = *s.environment;
-    const gpu::Image& lut = r.ibl == IblMode::SplitSum ? s.lut() : s.defaults.white;
-    StageTimer pipelineTimer(stats, "pipelines");
-    const Pipelines& pipes = s.pipelinesFor(samples);
-    pipelineTimer.stop();
+    if (request.splitSum) lut();  // built once per process
+}
 
-    StageTimer uploadTimer(stats, "upload");
-    GpuScene gpuScene = uploadScene(s.ctx, pipes, s.defaults, loaded);
-    if (!s.targets || s.targets->extent != extent || s.targets->samples != samples) {
-        s.targets.reset();
-        s.targets.emplace(s.ctx, extent, samples);
+const GpuScene& Renderer::Impl::prepareScene(const LoadedScene& loaded, const Pipelines& pipes, RenderStats& stats) {
+    StageTimer timer(stats, "upload");
+    if (uploaded && uploadedId == loaded.contentId && uploadedPipes == &pipes) {
+        refreshScene(*uploaded, loaded);
+        stats.textureUploads = 0;
+        return *uploaded;
     }
-    const CameraMatrices cam = computeCamera(loaded, float(r.width) / float(r.height));
-    const shader::FrameUniforms uniforms = frameUniforms(loaded, cam, env);
+    uploaded.reset();
+    // Keep only device models this scene uses (shared ones survive, the rest are freed).
+    std::map<std::string, std::shared_ptr<GpuModel>> keep;
+    for (const ModelDesc& desc : loaded.scene.models)
+        if (auto it = modelCache.find(gpuModelKey(desc)); it != modelCache.end()) keep.insert(*it);
+    modelCache = std::move(keep);
+    uploaded = uploadScene(ctx, pipes, defaults, loaded, modelCache);
+    uploadedId = loaded.contentId;
+    uploadedPipes = &pipes;
+    stats.textureUploads = uploaded->textureUploads;
+    return *uploaded;
+}
 
-    if (!*s.framePool) {
+vk::DescriptorSet Renderer::Impl::frameSet(const Pipelines& pipes, const gpu::Image& lutImage) {
+    const GpuEnvironment& env = *environment;
+    const auto wanted = std::tuple{&env, &pipes, &lutImage};
+    if (frameSets && frameSetFor == wanted) return *(*frameSets)[0];
+    frameSets.reset();
+    if (!*framePool) {
         const std::array sizes = {vk::DescriptorPoolSize{vk::DescriptorType::eUniformBuffer, 1},
                                   vk::DescriptorPoolSize{vk::DescriptorType::eCombinedImageSampler, 3}};
-        s.framePool = s.ctx.device().createDescriptorPool({.flags = vk::DescriptorPoolCreateFlagBits::eFreeDescriptorSet,
-                                                           .maxSets = 1,
-                                                           .poolSizeCount = uint32_t(sizes.size()),
-                                                           .pPoolSizes = sizes.data()});
+        framePool = ctx.device().createDescriptorPool({.flags = vk::DescriptorPoolCreateFlagBits::eFreeDescriptorSet,
+                                                       .maxSets = 1,
+                                                       .poolSizeCount = uint32_t(sizes.size()),
+                                                       .pPoolSizes = sizes.data()});
     }
-    s.framePool.reset();
-    vk::raii::DescriptorSets frameSets(s.ctx.device(), {.descriptorPool = *s.framePool,
-                                                        .descriptorSetCount = 1,
-                                                        .pSetLayouts = &*pipes.frameLayout});
-    const vk::DescriptorBufferInfo uboInfo{.buffer = *s.frameUniforms.buffer, .range = sizeof(shader::FrameUniforms)};
+    framePool.reset();
+    frameSets.emplace(ctx.device(), vk::DescriptorSetAllocateInfo{.descriptorPool = *framePool,
+                                                                  .descriptorSetCount = 1,
+                                                                  .pSetLayouts = &*pipes.frameLayout});
+    const vk::DescriptorSet set = *(*frameSets)[0];
+    const vk::DescriptorBufferInfo uboInfo{.buffer = *frameUniforms.buffer, .range = sizeof(shader::FrameUniforms)};
     const vk::DescriptorImageInfo envInfo{.sampler = *env.sampler,
                                           .imageView = *env.radiance.view,
                                           .imageLayout = vk::ImageLayout::eShaderReadOnlyOptimal};
@@ -190,44 +215,87 @@ std::vector<Image> Renderer::renderViews(const LoadedScene& loaded, std::span<co
     const vk::DescriptorImageInfo prefilteredInfo{.sampler = *env.sampler,
                                                   .imageView = env.prefiltered ? *env.prefiltered->view : *env.radiance.view,
                                                   .imageLayout = vk::ImageLayout::eShaderReadOnlyOptimal};
-    const vk::DescriptorImageInfo lutInfo{.sampler = *s.defaults.clampSampler,
-                                          .imageView = *lut.view,
+    const vk::DescriptorImageInfo lutInfo{.sampler = *defaults.clampSampler,
+                                          .imageView = *lutImage.view,
                                           .imageLayout = vk::ImageLayout::eShaderReadOnlyOptimal};
-    s.ctx.device().updateDescriptorSets(
-        {vk::WriteDescriptorSet{.dstSet = *frameSets[0], .dstBinding = Bindings::kFrameUniforms, .descriptorCount = 1,
+    ctx.device().updateDescriptorSets(
+        {vk::WriteDescriptorSet{.dstSet = set, .dstBinding = Bindings::kFrameUniforms, .descriptorCount = 1,
                                 .descriptorType = vk::DescriptorType::eUniformBuffer, .pBufferInfo = &uboInfo},
-         vk::WriteDescriptorSet{.dstSet = *frameSets[0], .dstBinding = Bindings::kEnvironment, .descriptorCount = 1,
+         vk::WriteDescriptorSet{.dstSet = set, .dstBinding = Bindings::kEnvironment, .descriptorCount = 1,
                                 .descriptorType = vk::DescriptorType::eCombinedImageSampler, .pImageInfo = &envInfo},
-         vk::WriteDescriptorSet{.dstSet = *frameSets[0], .dstBinding = Bindings::kPrefiltered, .descriptorCount = 1,
+         vk::WriteDescriptorSet{.dstSet = set, .dstBinding = Bindings::kPrefiltered, .descriptorCount = 1,
                                 .descriptorType = vk::DescriptorType::eCombinedImageSampler, .pImageInfo = &prefilteredInfo},
-         vk::WriteDescriptorSet{.dstSet = *frameSets[0], .dstBinding = Bindings::kBrdfLut, .descriptorCount = 1,
+         vk::WriteDescriptorSet{.dstSet = set, .dstBinding = Bindings::kBrdfLut, .descriptorCount = 1,
                                 .descriptorType = vk::DescriptorType::eCombinedImageSampler, .pImageInfo = &lutInfo}},
         {});
-    uploadTimer.stop();
+    frameSetFor = wanted;
+    return set;
+}
 
-    // Blended draws back to front by distance from the camera.
+const gpu::Buffer& Renderer::Impl::readbackFor(int slot, vk::Extent2D extent) {
+    PBR_CHECK(slot >= 0 && slot < kSlots, "readback slot out of range");
+    const vk::DeviceSize bytes = vk::DeviceSize(extent.width) * extent.height * 16;
+    gpu::Buffer& buffer = readback[size_t(slot)];
+    if (buffer.size < bytes) buffer = gpu::createHostBuffer(ctx, bytes, vk::BufferUsageFlagBits::eTransferDst);
+    return buffer;
+}
+
+void Renderer::Impl::renderView(const LoadedScene& loaded, const Pipelines& pipes,
+                                const shader::FrameUniforms& uniforms, DebugView view, std::span<const Draw> draws,
+                                int slot, RenderStats& stats) {
+    const RenderSettings& r = loaded.scene.render;
+    const gpu::Image& lutImage = r.ibl == IblMode::SplitSum ? lut() : defaults.white;
+    const vk::DescriptorSet set = frameSet(pipes, lutImage);
+    const gpu::Buffer& target = readbackFor(slot, targets->extent);
+    StageTimer renderTimer(stats, "render");
+    shader::FrameUniforms viewUniforms = uniforms;
+    viewUniforms.modes.y = int(view);
+    std::memcpy(frameUniforms.mapped, &viewUniforms, sizeof viewUniforms);
+    const FrameTargets& t = *targets;
+    ctx.submitAndWait([&](const vk::raii::CommandBuffer& cmd) {
+        recordForwardPass(cmd, t, pipes, set, draws, r, *target.buffer);
+    });
+}
+
+namespace {
+
+// Blended draws back to front by distance from the camera.
+std::vector<Draw> sortedDraws(const GpuScene& gpuScene, const CameraMatrices& cam) {
     std::vector<Draw> draws = gpuScene.draws;
     const auto firstBlend = std::find_if(draws.begin(), draws.end(), [](const Draw& d) { return d.blend; });
     std::stable_sort(firstBlend, draws.end(), [&](const Draw& a, const Draw& b) {
         return glm::distance(a.center, cam.position) > glm::distance(b.center, cam.position);
     });
+    return draws;
+}
 
-    std::vector<Image> images;
+}  // namespace
+
+Renderer::Pixels Renderer::Impl::renderFrame(const LoadedScene& loaded, std::span<const DebugView> views, int slot,
+                                             RenderStats& stats, std::vector<Image>* copies) {
+    const RenderSettings& r = loaded.scene.render;
+    const auto samples = vk::SampleCountFlagBits(r.msaa);
+    const vk::Extent2D extent{uint32_t(r.width), uint32_t(r.height)};
+    prepareEnvironment(loaded, stats);
+    StageTimer pipelineTimer(stats, "pipelines");
+    const Pipelines& pipes = pipelinesFor(samples);
+    pipelineTimer.stop();
+    const GpuScene& gpuScene = prepareScene(loaded, pipes, stats);
+    if (!targets || targets->extent != extent || targets->samples != samples) {
+        targets.reset();
+        targets.emplace(ctx, extent, samples);
+    }
+    const CameraMatrices cam = computeCamera(loaded, float(r.width) / float(r.height));
+    const shader::FrameUniforms uniforms = pbr::frameUniforms(loaded, cam, *environment);
+    const std::vector<Draw> draws = sortedDraws(gpuScene, cam);
+
     for (DebugView view : views) {
-        StageTimer renderTimer(stats, "render");
-        shader::FrameUniforms viewUniforms = uniforms;
-        viewUniforms.modes.y = int(view);
-        std::memcpy(s.frameUniforms.mapped, &viewUniforms, sizeof viewUniforms);
-        const FrameTargets& t = *s.targets;
-        s.ctx.submitAndWait([&](const vk::raii::CommandBuffer& cmd) {
-            recordForwardPass(cmd, t, pipes, *frameSets[0], draws, r);
-        });
-        renderTimer.stop();
-
+        renderView(loaded, pipes, uniforms, view, draws, slot, stats);
+        if (!copies) continue;
         StageTimer readbackTimer(stats, "readback");
         Image image(r.width, r.height, 4);
-        std::memcpy(image.pixels.data(), t.readback.mapped, image.pixels.size() * sizeof(float));
-        images.push_back(std::move(image));
+        std::memcpy(image.pixels.data(), readback[size_t(slot)].mapped, image.pixels.size() * sizeof(float));
+        copies->push_back(std::move(image));
     }
 
     stats.width = r.width;
@@ -235,10 +303,24 @@ std::vector<Image> Renderer::renderViews(const LoadedScene& loaded, std::span<co
     stats.msaa = r.msaa;
     stats.triangles = gpuScene.triangles;
     stats.drawCalls = draws.size() + (r.background == BackgroundKind::Environment ? 1 : 0);
-    stats.textures = gpuScene.textures.size();
+    stats.textures = gpuScene.textures;
     stats.deviceBytes = sceneDeviceBytes(loaded);
-    stats.device = device().name;
+    stats.device = ctx.info().name;
+    return {static_cast<const float*>(readback[size_t(slot)].mapped), r.width, r.height};
+}
+
+std::vector<Image> Renderer::renderViews(const LoadedScene& loaded, std::span<const DebugView> views,
+                                         RenderStats& stats) {
+    checkSupported(loaded.scene.render);
+    std::vector<Image> images;
+    impl_->renderFrame(loaded, views, 0, stats, &images);
     return images;
+}
+
+Renderer::Pixels Renderer::renderToSlot(const LoadedScene& loaded, int slot, RenderStats& stats) {
+    checkSupported(loaded.scene.render);
+    const DebugView view = loaded.scene.render.view;
+    return impl_->renderFrame(loaded, std::span(&view, 1), slot, stats, nullptr);
 }
 
 Image Renderer::render(const LoadedScene& loaded, RenderStats& stats) {

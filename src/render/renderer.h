@@ -37,6 +37,23 @@ public:
     // Renders the same frame once per debug view, uploading the scene once (AOV outputs).
     std::vector<Image> renderViews(const LoadedScene& scene, std::span<const DebugView> views, RenderStats& stats);
 
+    // Batch form: renders `scene` in its render.view into readback slot `slot` (0 or 1) and
+    // returns its pixels (linear RGBA float, rows top to bottom), valid until the next render into
+    // the same slot — so another thread can encode frame N from one slot while frame N+1 renders
+    // into the other.
+    //
+    // What persists between calls: the scene's geometry and textures stay uploaded while
+    // scene.contentId is the same (and models are shared with later scenes that use the same
+    // files); each call only rewrites the frame uniforms (camera, lights, environment rotation and
+    // intensity), the material uniforms and the draw list. The environment is rebuilt only when its
+    // source changes; rotation and intensity never re-prefilter.
+    struct Pixels {
+        const float* data = nullptr;
+        int width = 0, height = 0;
+    };
+    Pixels renderToSlot(const LoadedScene& scene, int slot, RenderStats& stats);
+    static constexpr int kSlots = 2;
+
 private:
     struct Impl;
     std::unique_ptr<Impl> impl_;
