@@ -43,6 +43,20 @@ void include(Bounds& b, const LoadedScene& scene) {
     b.hi = glm::max(b.hi, hi);
 }
 
+// The texture replacements of a model's overrides (what is uploaded), keyed by material.
+std::vector<std::string> textureOverrides(const ModelDesc& desc) {
+    std::vector<std::string> out;
+    for (const MaterialOverride& m : desc.materials) {
+        std::string t;
+        for (const auto* slot : {&m.baseColorTexture, &m.metallicRoughnessTexture, &m.normalTexture,
+                                 &m.occlusionTexture, &m.emissiveTexture})
+            t += "|" + (*slot ? (*slot)->string() : std::string());
+        if (t.find_first_not_of('|') != std::string::npos)
+            out.push_back(m.name.value_or("") + "#" + std::to_string(m.index.value_or(-1)) + t);
+    }
+    return out;
+}
+
 // Same models from the same files with the same textures: what a frame may not change.
 void checkSameStructure(const Scene& base, const Scene& frame, int frameNumber) {
     auto fail = [&](const std::string& what) {
@@ -55,14 +69,8 @@ void checkSameStructure(const Scene& base, const Scene& frame, int frameNumber) 
         const ModelDesc &a = base.models[i], &b = frame.models[i];
         if (a.path != b.path || a.builtin != b.builtin) fail("models[" + std::to_string(i) + "]'s file");
         if (a.visible != b.visible) fail("models[" + std::to_string(i) + "].visible");
-        if (a.materials.size() != b.materials.size()) fail("models[" + std::to_string(i) + "].materials");
-        for (size_t m = 0; m < a.materials.size(); ++m) {
-            const MaterialOverride &x = a.materials[m], &y = b.materials[m];
-            if (x.name != y.name || x.index != y.index || x.baseColorTexture != y.baseColorTexture ||
-                x.metallicRoughnessTexture != y.metallicRoughnessTexture || x.normalTexture != y.normalTexture ||
-                x.occlusionTexture != y.occlusionTexture || x.emissiveTexture != y.emissiveTexture)
-                fail("a material override's target or texture of models[" + std::to_string(i) + "]");
-        }
+        if (textureOverrides(a) != textureOverrides(b))
+            fail("a texture override of models[" + std::to_string(i) + "]");
     }
 }
 
