@@ -1,5 +1,7 @@
 #include "cli/batch_runner.h"
 
+#include <malloc.h>
+
 #include <chrono>
 #include <cstdio>
 #include <memory>
@@ -26,6 +28,15 @@ namespace {
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
+
+constexpr int kBatchPngCompression = 2;
+
+// Frames allocate several 512²-and-up float images each; glibc would mmap and unmap each one,
+// paying page faults and zeroing every frame. Keeping them in the heap makes reuse free.
+void keepLargeAllocationsInTheHeap() {
+    mallopt(M_MMAP_THRESHOLD, 512 << 20);
+    mallopt(M_TRIM_THRESHOLD, 1024 << 20);
+}
 
 double msBetween(Clock::time_point a, Clock::time_point b) {
     return std::chrono::duration<double, std::milli>(b - a).count();
@@ -162,7 +173,9 @@ void BatchRunner::runScene(const Scene& scene, double parseMs, size_t sceneCount
     std::optional<Progress> progress;
     if (batch) progress.emplace(label, int(frames.size()), a_.progressEvery);
     std::unique_ptr<VideoPipe> pipe;
-    DisplayOptions display{scene.render.exposureEV, scene.render.toneMapper};
+    // Batches favour encoding speed: zlib level 2 costs ~40 % of level 6's time for ~15 % larger PNGs.
+    const int pngCompression = batch ? kBatchPngCompression : DisplayOptions{}.pngCompression;
+    DisplayOptions display{scene.render.exposureEV, scene.render.toneMapper, pngCompression};
 
     FrameEncoder encoder(
         [&](const FrameJob& job, const EncodeTimes& times) {
@@ -219,7 +232,7 @@ void BatchRunner::runScene(const Scene& scene, double parseMs, size_t sceneCount
             evaluator.apply(loaded, f);
         }
         r.checkSupported(loaded.scene.render);
-        job.settings.display = {loaded.scene.render.exposureEV, loaded.scene.render.toneMapper};
+        job.settings.display = {loaded.scene.render.exposureEV, loaded.scene.render.toneMapper, pngCompression};
         rec.stages.add("wait", encoder.acquireSlot(slot));
         if (plan_.aovs.empty()) {
             job.pixels = r.renderToSlot(loaded, slot, rec.stages);
@@ -295,6 +308,7 @@ void BatchRunner::runScene(const Scene& scene, double parseMs, size_t sceneCount
 
 int runBatch(const RenderArgs& a) {
     BatchPlan plan = planFromArgs(a);
+    keepLargeAllocationsInTheHeap();
     std::vector<std::string> files = a.scenes;
     if (files.empty()) files.push_back("");  // the built-in default scene
     // Every scene is parsed before anything renders: bad input fails before any output is written.

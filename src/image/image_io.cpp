@@ -121,6 +121,7 @@ void writePng(const fs::path& path, const Image& linear, const ImageMetadata& me
     OIIO::ImageSpec spec = specFor(display, OIIO::TypeDesc::UINT8, meta);
     spec.attribute("oiio:ColorSpace", "sRGB");
     spec.attribute("oiio:UnassociatedAlpha", 1);  // already straight: OIIO must not divide again
+    spec.attribute("png:compressionLevel", std::clamp(options.pngCompression, 0, 9));
     writeAtomically(path, [&](const fs::path& temp) {
         writeWithOiio(temp, path, spec, OIIO::TypeDesc::UINT8, bytes.data());
     });

@@ -26,6 +26,7 @@ struct ExrOptions {
 struct DisplayOptions {
     float exposureEV = 0.0f;
     ToneMapper toneMapper = ToneMapper::Neutral;
+    int pngCompression = 6;  // zlib level 0-9: 6 (libpng's default) for stills; batches use 2 (≈2.5× faster, ≈15 % larger)
 };
 
 // Linear, scene-referred radiance; RGBA half unless options.fullFloat. Atomic.
