@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-
 #include <glm/gtc/matrix_transform.hpp>
 #include <nlohmann/json.hpp>
 
@@ -27,12 +26,14 @@ std::vector<const Animation*> resolveClips(const GltfAnimationRef& ref, const Mo
         for (const Animation& a : model.animations)
             if (a.name == *ref.name) clips.push_back(&a);
     } else if (ref.index) {
-        if (size_t(*ref.index) < model.animations.size()) clips.push_back(&model.animations[size_t(*ref.index)]);
+        if (size_t(*ref.index) < model.animations.size())
+            clips.push_back(&model.animations[size_t(*ref.index)]);
     } else {
         for (const Animation& a : model.animations) clips.push_back(&a);
     }
     if (clips.empty() && (ref.name || ref.index || model.animations.empty()))
-        throw InputError(ref.where, "no such animation in " + model.source.string() + " (" + clipList(model) + ")");
+        throw InputError(ref.where, "no such animation in " + model.source.string() + " (" +
+                                        clipList(model) + ")");
     return clips;
 }
 
@@ -60,14 +61,16 @@ std::vector<std::string> textureOverrides(const ModelDesc& desc) {
 // Same models from the same files with the same textures: what a frame may not change.
 void checkSameStructure(const Scene& base, const Scene& frame, int frameNumber) {
     auto fail = [&](const std::string& what) {
-        throw InputError(displayName(base.sourceFile) + ":/animation/tracks",
-                         "frame " + std::to_string(frameNumber) + ": a track changes " + what +
-                             ", which an animation cannot change (only numeric values are animated)");
+        throw InputError(
+            displayName(base.sourceFile) + ":/animation/tracks",
+            "frame " + std::to_string(frameNumber) + ": a track changes " + what +
+                ", which an animation cannot change (only numeric values are animated)");
     };
     if (frame.models.size() != base.models.size()) fail("the number of models");
     for (size_t i = 0; i < base.models.size(); ++i) {
         const ModelDesc &a = base.models[i], &b = frame.models[i];
-        if (a.path != b.path || a.builtin != b.builtin) fail("models[" + std::to_string(i) + "]'s file");
+        if (a.path != b.path || a.builtin != b.builtin)
+            fail("models[" + std::to_string(i) + "]'s file");
         if (a.visible != b.visible) fail("models[" + std::to_string(i) + "].visible");
         if (textureOverrides(a) != textureOverrides(b))
             fail("a texture override of models[" + std::to_string(i) + "]");
@@ -80,14 +83,20 @@ FrameEvaluator::FrameEvaluator(const LoadedScene& rest) : base_(rest.scene) {
     const AnimationDesc& a = base_.animation;
     animated_ = a.present && (a.turntable || !a.tracks.empty() || !a.gltf.empty());
     fps_ = a.fps;
-    if (a.turntable && a.turntable->subject == TurntableSubject::Camera && base_.camera.mode == CameraMode::Gltf)
-        throw InputError(displayName(base_.sourceFile) + ":/animation/turntable",
-                         "a camera turntable needs a look-at or automatic camera, not a glTF camera "
-                         "(spin the models instead: \"rotate\": \"models\")");
+    if (a.turntable && a.turntable->subject == TurntableSubject::Camera &&
+        base_.camera.mode == CameraMode::Gltf)
+        throw InputError(
+            displayName(base_.sourceFile) + ":/animation/turntable",
+            "a camera turntable needs a look-at or automatic camera, not a glTF camera "
+            "(spin the models instead: \"rotate\": \"models\")");
     float duration = 0.0f;
     for (const PlacedModel& placed : rest.models) {
         models_.push_back(&placed.model);
-        rest_.push_back({placed.model.materials, placed.model.instances, placed.model.cameras, placed.model.lights, {}});
+        rest_.push_back({placed.model.materials,
+                         placed.model.instances,
+                         placed.model.cameras,
+                         placed.model.lights,
+                         {}});
     }
     for (const GltfAnimationRef& ref : a.gltf) {
         for (const Animation* clip : resolveClips(ref, rest.models[size_t(ref.model)].model)) {
@@ -95,14 +104,18 @@ FrameEvaluator::FrameEvaluator(const LoadedScene& rest) : base_(rest.scene) {
             duration = std::max(duration, clip->duration);
         }
     }
-    frameCount_ = a.frames ? *a.frames : !a.gltf.empty() ? int(std::floor(duration * fps_ + 1e-3f)) + 1 : 1;
+    frameCount_ = a.frames          ? *a.frames
+                  : !a.gltf.empty() ? int(std::floor(duration * fps_ + 1e-3f)) + 1
+                                    : 1;
 
     // Framing: the rest pose, and each frame of the clips (cheap: CPU matrices on node bounds).
-    framing_ = {glm::vec3(std::numeric_limits<float>::max()), glm::vec3(-std::numeric_limits<float>::max())};
+    framing_ = {glm::vec3(std::numeric_limits<float>::max()),
+                glm::vec3(-std::numeric_limits<float>::max())};
     if (rest.framing) framing_ = *rest.framing;
     include(framing_, rest);
     if (!a.gltf.empty()) {
-        LoadedScene probe;  // models without images or geometry copies: bounds need only primitives' boxes
+        LoadedScene
+            probe;  // models without images or geometry copies: bounds need only primitives' boxes
         probe.scene = base_;
         for (const PlacedModel& placed : rest.models) {
             PlacedModel p;
@@ -124,7 +137,8 @@ FrameEvaluator::FrameEvaluator(const LoadedScene& rest) : base_(rest.scene) {
         }
         for (int f = 0; f < frameCount_; ++f) {
             for (size_t i = 0; i < probe.models.size(); ++i)
-                if (!rest_[i].clips.empty()) poseModel(probe.models[i], rest_[i], *models_[i], float(f) / fps_);
+                if (!rest_[i].clips.empty())
+                    poseModel(probe.models[i], rest_[i], *models_[i], float(f) / fps_);
             include(framing_, probe);
         }
     }
@@ -137,14 +151,18 @@ Scene FrameEvaluator::sceneAt(int frame) const {
     if (!a.tracks.empty()) {
         nlohmann::json doc = *a.document;
         for (const TrackDesc& track : a.tracks)
-            applySetOverride(doc, track.path + "=" + trackValueJson(track, sampleTrack(track, float(frame))).dump());
+            applySetOverride(
+                doc,
+                track.path + "=" + trackValueJson(track, sampleTrack(track, float(frame))).dump());
         SceneLoadOptions options;
         options.searchPaths = a.searchPaths;
         try {
             scene = parseScene(doc, base_.sourceFile, options);
         } catch (const SceneError& e) {
             std::vector<SceneProblem> problems = e.problems();
-            for (SceneProblem& p : problems) p.message = "at frame " + std::to_string(frame) + " (animation tracks): " + p.message;
+            for (SceneProblem& p : problems)
+                p.message =
+                    "at frame " + std::to_string(frame) + " (animation tracks): " + p.message;
             throw SceneError(problems);
         }
         scene.animation = a;
@@ -153,12 +171,14 @@ Scene FrameEvaluator::sceneAt(int frame) const {
     if (a.turntable && frameCount_ > 0) {
         const float angle = a.turntable->degrees * float(frame) / float(frameCount_);
         if (a.turntable->subject == TurntableSubject::Camera) scene.camera.orbitDeg += angle;
-        if (a.turntable->subject == TurntableSubject::Environment) scene.environment.rotationDeg += angle;
+        if (a.turntable->subject == TurntableSubject::Environment)
+            scene.environment.rotationDeg += angle;
     }
     return scene;
 }
 
-void FrameEvaluator::poseModel(PlacedModel& placed, const RestModel& rest, const Model& model, float time) const {
+void FrameEvaluator::poseModel(PlacedModel& placed, const RestModel& rest, const Model& model,
+                               float time) const {
     NodePose pose = restPose(model);
     for (const Animation* clip : rest.clips) applyAnimation(*clip, time, pose);
     placed.model.instances = rest.instances;
@@ -175,9 +195,10 @@ void FrameEvaluator::apply(LoadedScene& loaded, int frame) const {
     const bool spin = a.turntable && a.turntable->subject == TurntableSubject::Models;
     const float spinDeg = spin ? a.turntable->degrees * float(frame) / float(frameCount_) : 0.0f;
     const glm::vec3 centre = (framing_.lo + framing_.hi) * 0.5f;
-    const glm::mat4 spinMatrix = glm::translate(glm::mat4(1.0f), centre) *
-                                 glm::rotate(glm::mat4(1.0f), glm::radians(spinDeg), glm::vec3(0, 1, 0)) *
-                                 glm::translate(glm::mat4(1.0f), -centre);
+    const glm::mat4 spinMatrix =
+        glm::translate(glm::mat4(1.0f), centre) *
+        glm::rotate(glm::mat4(1.0f), glm::radians(spinDeg), glm::vec3(0, 1, 0)) *
+        glm::translate(glm::mat4(1.0f), -centre);
     for (size_t i = 0; i < loaded.models.size(); ++i) {
         PlacedModel& placed = loaded.models[i];
         const ModelDesc& desc = loaded.scene.models[i];

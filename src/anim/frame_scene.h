@@ -11,7 +11,7 @@
 namespace pbr::anim {
 
 class FrameEvaluator {
-public:
+  public:
     // `rest` is the scene as loaded. Resolves glTF clip references (throws InputError naming
     // the animation entry), the frame count and the framing of the automatic camera.
     explicit FrameEvaluator(const LoadedScene& rest);
@@ -32,7 +32,7 @@ public:
     // Bounds the automatic camera frames: the rest pose and every frame of the glTF clips.
     const Bounds& framing() const { return framing_; }
 
-private:
+  private:
     struct RestModel {
         std::vector<Material> materials;
         std::vector<MeshInstance> instances;
@@ -40,7 +40,8 @@ private:
         std::vector<PunctualLight> lights;
         std::vector<const Animation*> clips;  // into the model (owned by the LoadedScene)
     };
-    void poseModel(PlacedModel& placed, const RestModel& rest, const Model& model, float time) const;
+    void poseModel(PlacedModel& placed, const RestModel& rest, const Model& model,
+                   float time) const;
 
     Scene base_;
     std::vector<RestModel> rest_;

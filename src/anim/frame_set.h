@@ -42,6 +42,7 @@ void checkPattern(const std::filesystem::path& pattern);
 
 // The pattern with the placeholder replaced by `frame` zero-padded to the run's length (#### or
 // %04d; more digits when the number needs them) and every "{scene}" by `sceneName`.
-std::filesystem::path expandPattern(const std::filesystem::path& pattern, int frame, std::string_view sceneName = {});
+std::filesystem::path expandPattern(const std::filesystem::path& pattern, int frame,
+                                    std::string_view sceneName = {});
 
 }  // namespace pbr::anim

@@ -4,7 +4,9 @@
 
 namespace pbr::anim {
 
-float easeInOut(float t) { return t * t * (3.0f - 2.0f * t); }
+float easeInOut(float t) {
+    return t * t * (3.0f - 2.0f * t);
+}
 
 namespace {
 
@@ -31,12 +33,19 @@ std::vector<float> sampleTrack(const TrackDesc& track, float frame) {
     std::vector<float> out(a.value.size());
     for (size_t c = 0; c < out.size(); ++c) {
         switch (track.interpolation) {
-            case TrackInterpolation::Step: out[c] = a.value[c]; break;
-            case TrackInterpolation::Linear: out[c] = a.value[c] + (b.value[c] - a.value[c]) * t; break;
-            case TrackInterpolation::Ease: out[c] = a.value[c] + (b.value[c] - a.value[c]) * easeInOut(t); break;
+            case TrackInterpolation::Step:
+                out[c] = a.value[c];
+                break;
+            case TrackInterpolation::Linear:
+                out[c] = a.value[c] + (b.value[c] - a.value[c]) * t;
+                break;
+            case TrackInterpolation::Ease:
+                out[c] = a.value[c] + (b.value[c] - a.value[c]) * easeInOut(t);
+                break;
             case TrackInterpolation::Smooth: {
                 const float t2 = t * t, t3 = t2 * t;
-                const float h00 = 2 * t3 - 3 * t2 + 1, h10 = t3 - 2 * t2 + t, h01 = -2 * t3 + 3 * t2, h11 = t3 - t2;
+                const float h00 = 2 * t3 - 3 * t2 + 1, h10 = t3 - 2 * t2 + t,
+                            h01 = -2 * t3 + 3 * t2, h11 = t3 - t2;
                 out[c] = h00 * a.value[c] + h10 * span * slope(keys, k, c) + h01 * b.value[c] +
                          h11 * span * slope(keys, k + 1, c);
                 break;

@@ -22,13 +22,14 @@ NodePose restPose(const Model& model) {
 void sampleChannel(const AnimationChannel& ch, float time, float* out) {
     const size_t n = size_t(ch.components);
     const bool cubic = ch.interpolation == AnimationInterpolation::CubicSpline;
-    const size_t stride = cubic ? 3 * n : n;     // floats per key
-    const size_t valueOffset = cubic ? n : 0;    // the value inside a CUBICSPLINE triple
+    const size_t stride = cubic ? 3 * n : n;   // floats per key
+    const size_t valueOffset = cubic ? n : 0;  // the value inside a CUBICSPLINE triple
     auto value = [&](size_t key) { return ch.values.data() + key * stride + valueOffset; };
     const bool rotation = ch.path == AnimationPath::Rotation;
     auto finish = [&] {
         if (!rotation) return;
-        const float len = std::sqrt(out[0] * out[0] + out[1] * out[1] + out[2] * out[2] + out[3] * out[3]);
+        const float len =
+            std::sqrt(out[0] * out[0] + out[1] * out[1] + out[2] * out[2] + out[3] * out[3]);
         if (len > 0.0f)
             for (int c = 0; c < 4; ++c) out[c] /= len;
     };
@@ -47,10 +48,13 @@ void sampleChannel(const AnimationChannel& ch, float time, float* out) {
     const float* a = value(k);
     const float* b = value(k + 1);
     switch (ch.interpolation) {
-        case AnimationInterpolation::Step: std::copy_n(a, n, out); break;
+        case AnimationInterpolation::Step:
+            std::copy_n(a, n, out);
+            break;
         case AnimationInterpolation::Linear:
             if (rotation) {
-                const glm::quat q = glm::slerp(glm::quat(a[3], a[0], a[1], a[2]), glm::quat(b[3], b[0], b[1], b[2]), s);
+                const glm::quat q = glm::slerp(glm::quat(a[3], a[0], a[1], a[2]),
+                                               glm::quat(b[3], b[0], b[1], b[2]), s);
                 out[0] = q.x, out[1] = q.y, out[2] = q.z, out[3] = q.w;
             } else {
                 for (size_t c = 0; c < n; ++c) out[c] = a[c] + (b[c] - a[c]) * s;
@@ -60,9 +64,11 @@ void sampleChannel(const AnimationChannel& ch, float time, float* out) {
             const float* outTangentA = a + n;  // b_k
             const float* inTangentB = b - n;   // a_{k+1}
             const float s2 = s * s, s3 = s2 * s;
-            const float h00 = 2 * s3 - 3 * s2 + 1, h10 = s3 - 2 * s2 + s, h01 = -2 * s3 + 3 * s2, h11 = s3 - s2;
+            const float h00 = 2 * s3 - 3 * s2 + 1, h10 = s3 - 2 * s2 + s, h01 = -2 * s3 + 3 * s2,
+                        h11 = s3 - s2;
             for (size_t c = 0; c < n; ++c)
-                out[c] = h00 * a[c] + h10 * dt * outTangentA[c] + h01 * b[c] + h11 * dt * inTangentB[c];
+                out[c] =
+                    h00 * a[c] + h10 * dt * outTangentA[c] + h01 * b[c] + h11 * dt * inTangentB[c];
             break;
         }
     }
@@ -77,10 +83,18 @@ void applyAnimation(const Animation& animation, float time, NodePose& pose) {
         value.resize(size_t(ch.components));
         sampleChannel(ch, time, value.data());
         switch (ch.path) {
-            case AnimationPath::Translation: pose.translation[node] = {value[0], value[1], value[2]}; break;
-            case AnimationPath::Rotation: pose.rotation[node] = glm::quat(value[3], value[0], value[1], value[2]); break;
-            case AnimationPath::Scale: pose.scale[node] = {value[0], value[1], value[2]}; break;
-            case AnimationPath::Weights: pose.weights[node] = value; break;
+            case AnimationPath::Translation:
+                pose.translation[node] = {value[0], value[1], value[2]};
+                break;
+            case AnimationPath::Rotation:
+                pose.rotation[node] = glm::quat(value[3], value[0], value[1], value[2]);
+                break;
+            case AnimationPath::Scale:
+                pose.scale[node] = {value[0], value[1], value[2]};
+                break;
+            case AnimationPath::Weights:
+                pose.weights[node] = value;
+                break;
         }
         if (ch.path != AnimationPath::Weights) pose.animated[node] = true;
     }
@@ -94,7 +108,7 @@ std::vector<glm::mat4> worldMatrices(const Model& model, const NodePose& pose) {
     for (size_t i = 0; i < count; ++i) {
         // Walk up to the first finished ancestor (or a root), then down again.
         chain.clear();
-        for (size_t n = i; !done[n]; ) {
+        for (size_t n = i; !done[n];) {
             chain.push_back(n);
             PBR_CHECK(chain.size() <= count, "node cycle in a loaded model");
             const int parent = model.nodes[n].parent;
@@ -104,9 +118,10 @@ std::vector<glm::mat4> worldMatrices(const Model& model, const NodePose& pose) {
         for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
             const size_t n = *it;
             const Node& node = model.nodes[n];
-            const glm::mat4 local = node.matrix && !pose.animated[n]
-                                        ? *node.matrix
-                                        : trsMatrix(pose.translation[n], pose.rotation[n], pose.scale[n]);
+            const glm::mat4 local =
+                node.matrix && !pose.animated[n]
+                    ? *node.matrix
+                    : trsMatrix(pose.translation[n], pose.rotation[n], pose.scale[n]);
             world[n] = node.parent < 0 ? local : world[size_t(node.parent)] * local;
             done[n] = 1;
         }
@@ -125,7 +140,8 @@ void placeByNodes(Model& model, const std::vector<glm::mat4>& worlds) {
         light.position = glm::vec3(w[3]);
         const glm::vec3 dir = glm::mat3(w) * glm::vec3(0.0f, 0.0f, -1.0f);  // lights shine down -Z
         const float len = glm::length(dir);
-        light.direction = len > 0.0f && std::isfinite(len) ? dir / len : glm::vec3(0.0f, 0.0f, -1.0f);
+        light.direction =
+            len > 0.0f && std::isfinite(len) ? dir / len : glm::vec3(0.0f, 0.0f, -1.0f);
     }
 }
 

@@ -3,10 +3,9 @@
 // Skins (joint matrices from the node worlds) and morph targets (NodePose::weights) plug in here.
 #pragma once
 
-#include <vector>
-
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
+#include <vector>
 
 #include "assets/model.h"
 
@@ -17,15 +16,15 @@ struct NodePose {
     std::vector<glm::quat> rotation;
     std::vector<glm::vec3> scale;
     std::vector<std::vector<float>> weights;  // morph-target weights, when a channel sets them
-    std::vector<bool> animated;               // TRS changed from the file's (matrix nodes never are)
+    std::vector<bool> animated;  // TRS changed from the file's (matrix nodes never are)
 };
 
 // The file's own pose.
 NodePose restPose(const Model& model);
 
-// Samples `channel` at `time` (seconds, clamped to its keys) into `out` (channel.components floats):
-// STEP, LINEAR (rotations by shortest-path slerp) or CUBICSPLINE (Hermite with the file's tangents
-// scaled by the key interval); rotations come out normalised.
+// Samples `channel` at `time` (seconds, clamped to its keys) into `out` (channel.components
+// floats): STEP, LINEAR (rotations by shortest-path slerp) or CUBICSPLINE (Hermite with the file's
+// tangents scaled by the key interval); rotations come out normalised.
 void sampleChannel(const AnimationChannel& channel, float time, float* out);
 
 // Applies every channel of `animation` at `time` to `pose`.

@@ -51,9 +51,12 @@ struct BatchPlan {
 
 BatchPlan planFromArgs(const RenderArgs& a) {
     BatchPlan plan;
-    if (a.frame && !a.frames.empty()) throw InputError("--frame", "give --frame N or --frames A-B[:STEP], not both");
+    if (a.frame && !a.frames.empty())
+        throw InputError("--frame", "give --frame N or --frames A-B[:STEP], not both");
     if (a.frame) {
-        if (*a.frame < 0) throw InputError("--frame", "frame numbers start at 0, got " + std::to_string(*a.frame));
+        if (*a.frame < 0)
+            throw InputError("--frame",
+                             "frame numbers start at 0, got " + std::to_string(*a.frame));
         plan.range = anim::FrameRange{*a.frame, *a.frame, 1};
     }
     if (!a.frames.empty()) plan.range = anim::parseFrameRange(a.frames);
@@ -61,14 +64,18 @@ BatchPlan planFromArgs(const RenderArgs& a) {
     if (!a.aov.empty()) plan.aovs = parseAovList(a.aov);
     if (!a.video.empty()) {
         if (plan.shard)
-            throw InputError("--video", "cannot be combined with --shard (each shard has only part of the frames); "
-                                        "render the shards, then encode the numbered frames (docs/batch.md)");
+            throw InputError(
+                "--video",
+                "cannot be combined with --shard (each shard has only part of the frames); "
+                "render the shards, then encode the numbered frames (docs/batch.md)");
         if (fs::path(a.video).extension() != ".mp4")
             throw InputError(a.video, "the video must be an .mp4 file (H.264)");
         findFfmpeg();
     }
     if (a.progressEvery < 1) throw InputError("--progress-every", "must be at least 1");
-    plan.cacheDir = a.noCache ? fs::path() : a.cacheDir.empty() ? defaultCacheDir() : fs::path(a.cacheDir);
+    plan.cacheDir = a.noCache            ? fs::path()
+                    : a.cacheDir.empty() ? defaultCacheDir()
+                                         : fs::path(a.cacheDir);
     return plan;
 }
 
@@ -79,13 +86,16 @@ std::vector<fs::path> outputsFor(const RenderArgs& a, const Scene& scene, size_t
     if (sceneCount > 1)
         for (const fs::path& o : outputs)
             if (o.string().find("{scene}") == std::string::npos)
-                throw InputError(o.string(), "with several scenes every -o needs {scene} (the scene file's name) "
-                                             "so the scenes do not overwrite each other, e.g. out/{scene}_####.png; "
-                                             "or leave -o out and use each scene's \"output\"");
+                throw InputError(
+                    o.string(),
+                    "with several scenes every -o needs {scene} (the scene file's name) "
+                    "so the scenes do not overwrite each other, e.g. out/{scene}_####.png; "
+                    "or leave -o out and use each scene's \"output\"");
     return outputs;
 }
 
-std::vector<fs::path> framePaths(const std::vector<fs::path>& patterns, int frame, const std::string& stem) {
+std::vector<fs::path> framePaths(const std::vector<fs::path>& patterns, int frame,
+                                 const std::string& stem) {
     std::vector<fs::path> paths;
     for (const fs::path& p : patterns) paths.push_back(anim::expandPattern(p, frame, stem));
     return paths;
@@ -100,13 +110,16 @@ bool allExist(const std::vector<fs::path>& paths) {
 
 // Checks the outputs of a scene before any work: patterns when several frames, extensions,
 // writable folders (a pattern's folder is created).
-void checkSceneOutputs(const std::vector<fs::path>& patterns, const std::vector<int>& frames, const std::string& stem) {
+void checkSceneOutputs(const std::vector<fs::path>& patterns, const std::vector<int>& frames,
+                       const std::string& stem) {
     for (const fs::path& p : patterns) {
         anim::checkPattern(p);
         if (frames.size() > 1 && !anim::hasFramePlaceholder(p))
-            throw InputError(p.string(), "rendering " + std::to_string(frames.size()) +
-                                             " frames needs a frame-number pattern in every output name, e.g. "
-                                             "frames/helmet_####.png (#### = the zero-padded frame number; %04d also works)");
+            throw InputError(p.string(),
+                             "rendering " + std::to_string(frames.size()) +
+                                 " frames needs a frame-number pattern in every output name, e.g. "
+                                 "frames/helmet_####.png (#### = the zero-padded frame number; "
+                                 "%04d also works)");
         if (anim::hasFramePlaceholder(p)) {
             const fs::path folder = anim::expandPattern(p, 0, stem).parent_path();
             std::error_code ec;
@@ -117,18 +130,18 @@ void checkSceneOutputs(const std::vector<fs::path>& patterns, const std::vector<
 }
 
 class BatchRunner {
-public:
+  public:
     BatchRunner(const RenderArgs& args, BatchPlan plan) : a_(args), plan_(std::move(plan)) {}
 
     void runScene(const Scene& scene, double parseMs, size_t sceneCount);
     BatchStats& stats() { return stats_; }
 
-private:
+  private:
     Renderer& renderer(RenderStats& setup) {
         if (!renderer_) {
             StageTimer timer(setup, "device");
-            renderer_ = std::make_unique<Renderer>(GpuOptions{.deviceSelector = a_.device, .validate = a_.validate},
-                                                   plan_.cacheDir);
+            renderer_ = std::make_unique<Renderer>(
+                GpuOptions{.deviceSelector = a_.device, .validate = a_.validate}, plan_.cacheDir);
         }
         return *renderer_;
     }
@@ -146,14 +159,17 @@ void BatchRunner::runScene(const Scene& scene, double parseMs, size_t sceneCount
     setup.add("parse", parseMs);
     const std::vector<fs::path> patterns = outputsFor(a_, scene, sceneCount);
     if (patterns.empty())
-        throw InputError("no output file: give -o FILE.png and/or -o FILE.exr, or list files in the scene's \"output\"");
+        throw InputError(
+            "no output file: give -o FILE.png and/or -o FILE.exr, or list files in the scene's "
+            "\"output\"");
     if (!a_.statsFile.empty()) checkWritable(a_.statsFile);
 
     Renderer& r = renderer(setup);
     r.checkSupported(scene.render);
     LoadedScene loaded = loadScene(scene, setup);
     const anim::FrameEvaluator evaluator(loaded);
-    const std::vector<int> frames = anim::selectFrames(plan_.range, evaluator.frameCount(), plan_.shard);
+    const std::vector<int> frames =
+        anim::selectFrames(plan_.range, evaluator.frameCount(), plan_.shard);
     checkSceneOutputs(patterns, frames, stem);
     const fs::path video = a_.video.empty() ? fs::path() : anim::expandPattern(a_.video, 0, stem);
     if (!video.empty()) checkWritable(video);
@@ -168,12 +184,14 @@ void BatchRunner::runScene(const Scene& scene, double parseMs, size_t sceneCount
 
     std::mutex recordsMutex;
     std::vector<FrameRecord> records(frames.size());
-    for (size_t k = 0; k < frames.size(); ++k) records[k].scene = label, records[k].frame = frames[k];
+    for (size_t k = 0; k < frames.size(); ++k)
+        records[k].scene = label, records[k].frame = frames[k];
     const bool batch = frames.size() > 1;
     std::optional<Progress> progress;
     if (batch) progress.emplace(label, int(frames.size()), a_.progressEvery);
     std::unique_ptr<VideoPipe> pipe;
-    // Batches favour encoding speed: zlib level 2 costs ~40 % of level 6's time for ~15 % larger PNGs.
+    // Batches favour encoding speed: zlib level 2 costs ~40 % of level 6's time for ~15 % larger
+    // PNGs.
     const int pngCompression = batch ? kBatchPngCompression : DisplayOptions{}.pngCompression;
     DisplayOptions display{scene.render.exposureEV, scene.render.toneMapper, pngCompression};
 
@@ -232,7 +250,8 @@ void BatchRunner::runScene(const Scene& scene, double parseMs, size_t sceneCount
             evaluator.apply(loaded, f);
         }
         r.checkSupported(loaded.scene.render);
-        job.settings.display = {loaded.scene.render.exposureEV, loaded.scene.render.toneMapper, pngCompression};
+        job.settings.display = {loaded.scene.render.exposureEV, loaded.scene.render.toneMapper,
+                                pngCompression};
         rec.stages.add("wait", encoder.acquireSlot(slot));
         if (plan_.aovs.empty()) {
             job.pixels = r.renderToSlot(loaded, slot, rec.stages);
@@ -242,8 +261,11 @@ void BatchRunner::runScene(const Scene& scene, double parseMs, size_t sceneCount
             std::vector<DebugView> views = {loaded.scene.render.view};
             views.insert(views.end(), plan_.aovs.begin(), plan_.aovs.end());
             std::vector<Image> images = r.renderViews(loaded, views, rec.stages);
-            const CameraMatrices cam = computeCamera(loaded, float(loaded.scene.render.width) / float(loaded.scene.render.height));
-            AovImage combined = combineAovs(images.front(), plan_.aovs, std::vector<Image>(images.begin() + 1, images.end()), cam);
+            const CameraMatrices cam = computeCamera(
+                loaded, float(loaded.scene.render.width) / float(loaded.scene.render.height));
+            AovImage combined =
+                combineAovs(images.front(), plan_.aovs,
+                            std::vector<Image>(images.begin() + 1, images.end()), cam);
             job.settings.exr.channelNames = combined.names;
             job.withAovs = std::move(combined.image);
             job.images.push_back(std::move(images.front()));
@@ -272,8 +294,10 @@ void BatchRunner::runScene(const Scene& scene, double parseMs, size_t sceneCount
             stats_.first.add("encode", rec.encodeMs);
             RenderStats& s = stats_.first;
             s.width = rec.stages.width, s.height = rec.stages.height, s.msaa = rec.stages.msaa;
-            s.triangles = rec.stages.triangles, s.drawCalls = rec.stages.drawCalls, s.textures = rec.stages.textures;
-            s.device = rec.stages.device, s.deviceBytes = rec.stages.deviceBytes, s.iblCache = rec.stages.iblCache;
+            s.triangles = rec.stages.triangles, s.drawCalls = rec.stages.drawCalls,
+            s.textures = rec.stages.textures;
+            s.device = rec.stages.device, s.deviceBytes = rec.stages.deviceBytes,
+            s.iblCache = rec.stages.iblCache;
             break;
         }
         firstReported_ = true;
@@ -289,12 +313,14 @@ void BatchRunner::runScene(const Scene& scene, double parseMs, size_t sceneCount
             line.add("readback", records.front().readbackMs);
             line.add("encode", records.front().encodeMs);
             const RenderStats& st = records.front().stages;
-            line.width = st.width, line.height = st.height, line.msaa = st.msaa, line.triangles = st.triangles;
+            line.width = st.width, line.height = st.height, line.msaa = st.msaa,
+            line.triangles = st.triangles;
             line.drawCalls = st.drawCalls, line.iblCache = st.iblCache;
             log::info(line.summaryLine());
         }
         for (const fs::path& p : framePaths(patterns, frames.empty() ? 0 : frames.front(), stem))
-            log::info((records.empty() || records.front().skipped ? "exists, skipped " : "wrote ") + p.string());
+            log::info((records.empty() || records.front().skipped ? "exists, skipped " : "wrote ") +
+                      p.string());
     } else {
         log::info(label + ": " + batchSummary(sceneStats, wall));
         for (const fs::path& p : patterns)
@@ -319,11 +345,13 @@ int runBatch(const RenderArgs& a) {
         scenes.emplace_back(std::move(scene), msBetween(start, Clock::now()));
     }
     if (a.dumpScene) {
-        for (const auto& [scene, ms] : scenes) std::printf("%s\n", sceneToJson(scene).dump(2).c_str());
+        for (const auto& [scene, ms] : scenes)
+            std::printf("%s\n", sceneToJson(scene).dump(2).c_str());
         return kExitOk;
     }
     if (!a.video.empty() && scenes.size() > 1 && a.video.find("{scene}") == std::string::npos)
-        throw InputError(a.video, "with several scenes the video name needs {scene}, e.g. out/{scene}.mp4");
+        throw InputError(a.video,
+                         "with several scenes the video name needs {scene}, e.g. out/{scene}.mp4");
     BatchRunner runner(a, std::move(plan));
     for (const auto& [scene, ms] : scenes) runner.runScene(scene, ms, scenes.size());
     if (!a.statsFile.empty()) writeStatsFile(a.statsFile, runner.stats());

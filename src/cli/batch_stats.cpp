@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
-
 #include <nlohmann/json.hpp>
 
 #include "core/atomic_file.h"
@@ -39,7 +38,8 @@ std::map<std::string, double> BatchStats::perFrameMedianMs() const {
             firstOfScene = false;
             continue;
         }
-        for (const char* name : {"animate", "upload", "render", "wait"}) values[name].push_back(stage(f.stages, name));
+        for (const char* name : {"animate", "upload", "render", "wait"})
+            values[name].push_back(stage(f.stages, name));
         values["readback"].push_back(f.readbackMs);
         values["encode"].push_back(f.encodeMs);
         values["frame"].push_back(f.frameMs);
@@ -54,15 +54,17 @@ std::string batchSummary(const BatchStats& stats, double wallSeconds) {
     for (const FrameRecord& f : stats.frames) skipped += f.skipped;
     const size_t rendered = stats.frames.size() - skipped;
     char buf[512];
-    std::snprintf(buf, sizeof buf, "%zu frame%s (%zu skipped) in %.1f s, %.2f frames/s", stats.frames.size(),
-                  stats.frames.size() == 1 ? "" : "s", skipped, wallSeconds,
+    std::snprintf(buf, sizeof buf, "%zu frame%s (%zu skipped) in %.1f s, %.2f frames/s",
+                  stats.frames.size(), stats.frames.size() == 1 ? "" : "s", skipped, wallSeconds,
                   wallSeconds > 0 ? double(rendered) / wallSeconds : 0.0);
     std::string line = buf;
     const auto m = stats.perFrameMedianMs();
     if (!m.empty()) {
         std::snprintf(buf, sizeof buf,
-                      "; median per frame after the first: %.1f ms (render %.1f, readback %.1f, encode %.1f, wait %.1f)",
-                      m.at("frame"), m.at("render"), m.at("readback"), m.at("encode"), m.at("wait"));
+                      "; median per frame after the first: %.1f ms (render %.1f, readback %.1f, "
+                      "encode %.1f, wait %.1f)",
+                      m.at("frame"), m.at("render"), m.at("readback"), m.at("encode"),
+                      m.at("wait"));
         line += buf;
     }
     return line;

@@ -15,16 +15,18 @@ struct FrameRecord {
     std::string scene;
     int frame = 0;
     bool skipped = false;
-    RenderStats stages;    // main thread: animate, environment, pipelines, upload, render, wait
-    double readbackMs = 0; // encoder thread
-    double encodeMs = 0;   // encoder thread
-    double frameMs = 0;    // main-thread period: start of this frame to start of the next (or the end)
+    RenderStats stages;     // main thread: animate, environment, pipelines, upload, render, wait
+    double readbackMs = 0;  // encoder thread
+    double encodeMs = 0;    // encoder thread
+    double frameMs =
+        0;  // main-thread period: start of this frame to start of the next (or the end)
 };
 
 struct BatchStats {
-    RenderStats first;                  // the first scene's set-up and first frame, as a still reports it
-    std::vector<FrameRecord> frames;    // in render order
-    std::map<std::string, double> perFrameMedianMs() const;  // over rendered frames after each scene's first
+    RenderStats first;  // the first scene's set-up and first frame, as a still reports it
+    std::vector<FrameRecord> frames;  // in render order
+    std::map<std::string, double> perFrameMedianMs()
+        const;  // over rendered frames after each scene's first
 };
 
 // Median of `values` (0 when empty).

@@ -40,7 +40,7 @@ struct EncodeTimes {
 };
 
 class FrameEncoder {
-public:
+  public:
     // `onFrame` runs on the encoder thread after each frame (times, skipped); `video`, if set, gets
     // each frame's 8-bit RGB in order.
     using FrameCallback = std::function<void(const FrameJob&, const EncodeTimes&)>;
@@ -54,7 +54,7 @@ public:
     void push(FrameJob job);  // takes ownership; a slot job marks the slot busy
     void finish();            // waits for every job; rethrows the first error of the thread
 
-private:
+  private:
     void run();
     void encode(FrameJob& job);
 

@@ -12,22 +12,29 @@ namespace {
 std::string duration(double seconds) {
     const long s = long(seconds + 0.5);
     char buf[32];
-    if (s >= 3600) std::snprintf(buf, sizeof buf, "%ld:%02ld:%02ld", s / 3600, s / 60 % 60, s % 60);
-    else std::snprintf(buf, sizeof buf, "%ld:%02ld", s / 60, s % 60);
+    if (s >= 3600)
+        std::snprintf(buf, sizeof buf, "%ld:%02ld:%02ld", s / 3600, s / 60 % 60, s % 60);
+    else
+        std::snprintf(buf, sizeof buf, "%ld:%02ld", s / 60, s % 60);
     return buf;
 }
 
 }  // namespace
 
 Progress::Progress(std::string label, int total, int every)
-    : label_(std::move(label)), total_(total), every_(every < 1 ? 1 : every), tty_(isatty(STDERR_FILENO) == 1),
+    : label_(std::move(label)),
+      total_(total),
+      every_(every < 1 ? 1 : every),
+      tty_(isatty(STDERR_FILENO) == 1),
       quiet_(log::level() == log::Level::Quiet) {}
 
 Progress::~Progress() {
     if (tty_ && !quiet_ && done_ > 0) std::fputc('\n', stderr);
 }
 
-bool Progress::enabledByDefault() { return log::level() != log::Level::Quiet; }
+bool Progress::enabledByDefault() {
+    return log::level() != log::Level::Quiet;
+}
 
 void Progress::frameDone(int frame, bool skipped) {
     std::lock_guard lock(mutex_);
@@ -38,7 +45,8 @@ void Progress::frameDone(int frame, bool skipped) {
 }
 
 void Progress::draw(int frame, bool skipped) {
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
     const double fps = elapsed > 0.0 ? rendered_ / elapsed : 0.0;
     const int left = total_ - done_;
     const std::string eta = fps > 0.0 ? duration(left / fps) : "?";
@@ -47,11 +55,11 @@ void Progress::draw(int frame, bool skipped) {
         const int filled = total_ > 0 ? done_ * kWidth / total_ : kWidth;
         std::string bar(size_t(filled), '#');
         bar.resize(kWidth, '.');
-        std::fprintf(stderr, "\r%s [%s] %d/%d frames  %.2f frames/s  ETA %s  ", label_.c_str(), bar.c_str(), done_,
-                     total_, fps, eta.c_str());
+        std::fprintf(stderr, "\r%s [%s] %d/%d frames  %.2f frames/s  ETA %s  ", label_.c_str(),
+                     bar.c_str(), done_, total_, fps, eta.c_str());
     } else {
-        std::fprintf(stderr, "%s: frame %d %s (%d/%d), %.2f frames/s, ETA %s\n", label_.c_str(), frame,
-                     skipped ? "exists, skipped" : "done", done_, total_, fps, eta.c_str());
+        std::fprintf(stderr, "%s: frame %d %s (%d/%d), %.2f frames/s, ETA %s\n", label_.c_str(),
+                     frame, skipped ? "exists, skipped" : "done", done_, total_, fps, eta.c_str());
     }
     std::fflush(stderr);
 }

@@ -9,7 +9,7 @@
 namespace pbr::cli {
 
 class Progress {
-public:
+  public:
     // `total` frames of `label`; `every`: plain-mode line interval (>= 1).
     Progress(std::string label, int total, int every);
     ~Progress();  // ends the bar's line
@@ -17,9 +17,10 @@ public:
     // Called (from any thread) when frame `frame` is written or skipped.
     void frameDone(int frame, bool skipped);
 
-    static bool enabledByDefault();  // stderr is a terminal and not --quiet; plain lines when not a terminal
+    static bool
+    enabledByDefault();  // stderr is a terminal and not --quiet; plain lines when not a terminal
 
-private:
+  private:
     void draw(int frame, bool skipped);
 
     std::mutex mutex_;

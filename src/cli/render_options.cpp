@@ -37,7 +37,8 @@ Scene resolveScene(const RenderArgs& a, const std::string& sceneFile) {
 std::string sceneLabel(const Scene& scene) {
     if (scene.sourceFile.empty()) return "builtin:default";
     std::error_code ec;
-    const std::filesystem::path relative = scene.sourceFile.lexically_proximate(std::filesystem::current_path(ec));
+    const std::filesystem::path relative =
+        scene.sourceFile.lexically_proximate(std::filesystem::current_path(ec));
     return (ec ? scene.sourceFile : relative).string();
 }
 

@@ -27,12 +27,12 @@ struct RenderArgs {
     std::optional<float> exposure;
     std::string tonemap, ibl, view;
     // Batch (docs/batch.md).
-    std::string frames;          // --frames A-B[:STEP]
-    std::optional<int> frame;    // --frame N
-    std::string shard;           // --shard I/N
+    std::string frames;        // --frames A-B[:STEP]
+    std::optional<int> frame;  // --frame N
+    std::string shard;         // --shard I/N
     bool skipExisting = false;
-    std::string video;           // --video FILE.mp4
-    int progressEvery = 1;       // plain progress: a line per N frames
+    std::string video;      // --video FILE.mp4
+    int progressEvery = 1;  // plain progress: a line per N frames
 };
 
 // The scene of one positional argument ("" = the built-in default) with --set and the shortcuts

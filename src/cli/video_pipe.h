@@ -18,7 +18,7 @@ namespace pbr::cli {
 std::filesystem::path findFfmpeg();
 
 class VideoPipe {
-public:
+  public:
     VideoPipe(const std::filesystem::path& output, int width, int height, float fps);
     ~VideoPipe();  // a pipe not finished is aborted: ffmpeg killed, the temporary file removed
     VideoPipe(const VideoPipe&) = delete;
@@ -32,7 +32,7 @@ public:
     int width() const { return width_; }
     int height() const { return height_; }
 
-private:
+  private:
     std::filesystem::path output_, temp_;
     int width_ = 0, height_ = 0;
     int fd_ = -1;
@@ -43,7 +43,9 @@ private:
 std::vector<uint8_t> displayRgb8(const Image& linear, const DisplayOptions& display);
 
 // 8-bit RGB of an image file already written (a frame skipped by --skip-existing): PNG bytes as
-// stored, EXR tone-mapped with `display`. Throws InputError when it cannot be read or its size differs.
-std::vector<uint8_t> fileRgb8(const std::filesystem::path& file, const DisplayOptions& display, int width, int height);
+// stored, EXR tone-mapped with `display`. Throws InputError when it cannot be read or its size
+// differs.
+std::vector<uint8_t> fileRgb8(const std::filesystem::path& file, const DisplayOptions& display,
+                              int width, int height);
 
 }  // namespace pbr::cli

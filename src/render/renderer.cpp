@@ -171,7 +171,8 @@ void Renderer::Impl::prepareEnvironment(const LoadedScene& loaded, RenderStats& 
 
 const GpuScene& Renderer::Impl::prepareScene(const LoadedScene& loaded, const Pipelines& pipes, RenderStats& stats) {
     StageTimer timer(stats, "upload");
-    if (uploaded && uploadedId == loaded.contentId && uploadedPipes == &pipes) {
+    if (uploaded && uploadedId == loaded.contentId && uploadedPipes == &pipes &&
+        uploaded->models.size() == loaded.models.size()) {
         refreshScene(*uploaded, loaded);
         stats.textureUploads = 0;
         return *uploaded;

@@ -18,8 +18,10 @@ constexpr size_t kMaxTrackComponents = 16;
 std::optional<TurntableDesc> parseTurntable(Diagnostics& d, const json& v, const std::string& ptr) {
     TurntableDesc t;
     if (v.is_string()) {
-        if (auto s = readEnum(d, v, ptr, turntableSubjectNames(), "turntable subject")) t.subject = *s;
-        else return std::nullopt;
+        if (auto s = readEnum(d, v, ptr, turntableSubjectNames(), "turntable subject"))
+            t.subject = *s;
+        else
+            return std::nullopt;
         return t;
     }
     ObjectReader r(d, v, ptr, kTurntableKeys);
@@ -30,26 +32,31 @@ std::optional<TurntableDesc> parseTurntable(Diagnostics& d, const json& v, const
 }
 
 // A key's value: a number, or an array of 1..16 numbers.
-std::optional<std::vector<float>> readTrackValue(Diagnostics& d, const json& v, const std::string& ptr) {
+std::optional<std::vector<float>> readTrackValue(Diagnostics& d, const json& v,
+                                                 const std::string& ptr) {
     if (v.is_number()) {
         if (auto x = readNumber(d, v, ptr, kAny)) return std::vector<float>{*x};
         return std::nullopt;
     }
     if (!v.is_array()) {
-        d.error(ptr, std::string("a track value must be a number or an array of numbers, got ") + v.type_name());
+        d.error(ptr, std::string("a track value must be a number or an array of numbers, got ") +
+                         v.type_name());
         return std::nullopt;
     }
     return readNumbers(d, v, ptr, 1, kMaxTrackComponents, kAny);
 }
 
-std::optional<TrackKey> parseKey(Diagnostics& d, const json& v, const std::string& ptr, float fps, bool& isArray) {
+std::optional<TrackKey> parseKey(Diagnostics& d, const json& v, const std::string& ptr, float fps,
+                                 bool& isArray) {
     TrackKey key;
     const json* value = nullptr;
     std::string valuePtr;
     if (v.is_array()) {  // [frame, value]
         if (v.size() != 2) {
-            d.error(ptr, "a key is [frame, value] or {\"frame\"|\"time\": ..., \"value\": ...}, got an array of " +
-                             std::to_string(v.size()) + " elements");
+            d.error(ptr,
+                    "a key is [frame, value] or {\"frame\"|\"time\": ..., \"value\": ...}, got an "
+                    "array of " +
+                        std::to_string(v.size()) + " elements");
             return std::nullopt;
         }
         const auto f = readNumber(d, v[0], childPointer(ptr, 0), kNonNegative);
@@ -88,7 +95,8 @@ std::optional<TrackKey> parseKey(Diagnostics& d, const json& v, const std::strin
     return key;
 }
 
-std::optional<TrackDesc> parseTrack(Diagnostics& d, const json& v, const std::string& ptr, float fps) {
+std::optional<TrackDesc> parseTrack(Diagnostics& d, const json& v, const std::string& ptr,
+                                    float fps) {
     ObjectReader r(d, v, ptr, kTrackKeys);
     if (!r.ok) return std::nullopt;
     TrackDesc track;
@@ -97,7 +105,8 @@ std::optional<TrackDesc> parseTrack(Diagnostics& d, const json& v, const std::st
     r.require("keys");
     if (const json* p = r.get("path")) {
         if (auto s = readString(d, *p, r.at("path"))) track.path = *s;
-        if (track.path.rfind("animation", 0) == 0) d.error(r.at("path"), "a track cannot animate the animation block");
+        if (track.path.rfind("animation", 0) == 0)
+            d.error(r.at("path"), "a track cannot animate the animation block");
     }
     r.enumeration("interpolation", track.interpolation, trackInterpolationNames(), "interpolation");
     const json* keys = r.get("keys");
@@ -114,8 +123,10 @@ std::optional<TrackDesc> parseTrack(Diagnostics& d, const json& v, const std::st
             ok = false;
             continue;
         }
-        if (!track.keys.empty() && (isArray != track.arrayValue || key->value.size() != track.keys[0].value.size())) {
-            d.error(childPointer(r.at("keys"), i), "every key of a track needs a value of the same shape as key 0");
+        if (!track.keys.empty() &&
+            (isArray != track.arrayValue || key->value.size() != track.keys[0].value.size())) {
+            d.error(childPointer(r.at("keys"), i),
+                    "every key of a track needs a value of the same shape as key 0");
             ok = false;
         }
         if (track.keys.empty()) track.arrayValue = isArray;
@@ -148,8 +159,8 @@ std::optional<GltfAnimationRef> parseGltfRef(Diagnostics& d, const json& v, cons
     ref.model = *model;
     if (!models[size_t(ref.model)].builtin.empty()) {
         d.error(r.get("model") ? r.at("model") : ptr,
-                "model " + std::to_string(ref.model) + " is builtin '" + models[size_t(ref.model)].builtin +
-                    "', which has no animations");
+                "model " + std::to_string(ref.model) + " is builtin '" +
+                    models[size_t(ref.model)].builtin + "', which has no animations");
         return std::nullopt;
     }
     if (const json* a = r.get("animation")) {
@@ -190,7 +201,8 @@ AnimationDesc parseAnimation(ParseContext& ctx, const json& v, const std::string
     r.number("fps", a.fps, Range{0.0, 1000.0, true, false});
     if (const json* t = r.get("turntable")) a.turntable = parseTurntable(d, *t, r.at("turntable"));
     if (const json* tracks = r.get("tracks")) {
-        if (!tracks->is_array()) d.error(r.at("tracks"), std::string("expected an array, got ") + tracks->type_name());
+        if (!tracks->is_array())
+            d.error(r.at("tracks"), std::string("expected an array, got ") + tracks->type_name());
         else
             for (size_t i = 0; i < tracks->size(); ++i)
                 if (auto t = parseTrack(d, (*tracks)[i], childPointer(r.at("tracks"), i), a.fps))
@@ -199,35 +211,44 @@ AnimationDesc parseAnimation(ParseContext& ctx, const json& v, const std::string
     if (const json* g = r.get("gltf")) {
         std::vector<std::pair<const json*, std::string>> items;
         if (g->is_array())
-            for (size_t i = 0; i < g->size(); ++i) items.emplace_back(&(*g)[i], childPointer(r.at("gltf"), i));
-        else items.emplace_back(g, r.at("gltf"));
+            for (size_t i = 0; i < g->size(); ++i)
+                items.emplace_back(&(*g)[i], childPointer(r.at("gltf"), i));
+        else
+            items.emplace_back(g, r.at("gltf"));
         for (const auto& [item, at] : items)
             if (auto ref = parseGltfRef(d, *item, at, models)) a.gltf.push_back(std::move(*ref));
     }
     if (!a.frames && a.gltf.empty() && (a.turntable || !a.tracks.empty()))
-        d.error(ptr.empty() ? "/" : ptr, "missing 'frames' (needed unless a glTF animation sets the length)");
+        d.error(ptr.empty() ? "/" : ptr,
+                "missing 'frames' (needed unless a glTF animation sets the length)");
     return a;
 }
 
-void validateTracks(ParseContext& ctx, const AnimationDesc& animation, const std::filesystem::path& sourceFile) {
+void validateTracks(ParseContext& ctx, const AnimationDesc& animation,
+                    const std::filesystem::path& sourceFile) {
     SceneLoadOptions options;
     options.searchPaths = animation.searchPaths;
     for (const TrackDesc& track : animation.tracks) {
         for (size_t k = 0; k < track.keys.size(); ++k) {
             json doc = *animation.document;
-            const std::string assignment = track.path + "=" + trackValueJson(track, track.keys[k].value).dump();
+            const std::string assignment =
+                track.path + "=" + trackValueJson(track, track.keys[k].value).dump();
             const std::string where = track.where + "/keys/" + std::to_string(k);
             try {
                 applySetOverride(doc, assignment);
                 parseScene(doc, sourceFile, options);
             } catch (const SceneError& e) {
                 for (const SceneProblem& p : e.problems())
-                    ctx.diag.problems.push_back({where, "setting '" + track.path + "' to this value: " + p.where +
-                                                            ": " + p.message, false});
+                    ctx.diag.problems.push_back({where,
+                                                 "setting '" + track.path + "' to this value: " +
+                                                     p.where + ": " + p.message,
+                                                 false});
                 break;
             } catch (const InputError& e) {
-                ctx.diag.problems.push_back({track.where + "/path", "cannot set '" + track.path + "': " +
-                                                                        withoutSetPrefix(e.what(), assignment), false});
+                ctx.diag.problems.push_back(
+                    {track.where + "/path",
+                     "cannot set '" + track.path + "': " + withoutSetPrefix(e.what(), assignment),
+                     false});
                 break;
             }
         }

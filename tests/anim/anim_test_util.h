@@ -6,10 +6,9 @@
 #pragma once
 
 #include <filesystem>
+#include <glm/glm.hpp>
 #include <string>
 #include <vector>
-
-#include <glm/glm.hpp>
 
 #include "assets/gltf_builder.h"
 
@@ -24,17 +23,23 @@ inline std::filesystem::path writeAnimatedTriangle(const std::string& name = "an
     const float s = 0.70710678f;
     const int turns = b.floats(std::vector<glm::vec4>{{0, 0, 0, 1}, {0, s, 0, s}});
     // CUBICSPLINE: (in-tangent, value, out-tangent) per key.
-    const int scales = b.floats(std::vector<glm::vec3>{{0, 0, 0}, {1, 1, 1}, {0, 0, 0}, {0, 0, 0}, {3, 3, 3}, {0, 0, 0}});
+    const int scales = b.floats(
+        std::vector<glm::vec3>{{0, 0, 0}, {1, 1, 1}, {0, 0, 0}, {0, 0, 0}, {3, 3, 3}, {0, 0, 0}});
     const std::string members =
-        "\"meshes\":[{\"primitives\":[{\"attributes\":{\"POSITION\":" + std::to_string(pos) + "}}]}],"
+        "\"meshes\":[{\"primitives\":[{\"attributes\":{\"POSITION\":" + std::to_string(pos) +
+        "}}]}],"
         "\"nodes\":[{\"name\":\"root\",\"children\":[1]},{\"name\":\"tri\",\"mesh\":0}],"
         "\"scenes\":[{\"nodes\":[0]}],\"scene\":0,"
         "\"animations\":["
-        "{\"name\":\"move\",\"samplers\":[{\"input\":" + std::to_string(t2) + ",\"output\":" + std::to_string(moves) +
+        "{\"name\":\"move\",\"samplers\":[{\"input\":" +
+        std::to_string(t2) + ",\"output\":" + std::to_string(moves) +
         "}],\"channels\":[{\"sampler\":0,\"target\":{\"node\":0,\"path\":\"translation\"}}]},"
-        "{\"name\":\"turn\",\"samplers\":[{\"input\":" + std::to_string(tHalf) + ",\"output\":" + std::to_string(turns) +
-        ",\"interpolation\":\"STEP\"},{\"input\":" + std::to_string(t2) + ",\"output\":" + std::to_string(scales) +
-        ",\"interpolation\":\"CUBICSPLINE\"}],\"channels\":[{\"sampler\":0,\"target\":{\"node\":1,\"path\":\"rotation\"}},"
+        "{\"name\":\"turn\",\"samplers\":[{\"input\":" +
+        std::to_string(tHalf) + ",\"output\":" + std::to_string(turns) +
+        ",\"interpolation\":\"STEP\"},{\"input\":" + std::to_string(t2) +
+        ",\"output\":" + std::to_string(scales) +
+        ",\"interpolation\":\"CUBICSPLINE\"}],\"channels\":[{\"sampler\":0,\"target\":{\"node\":1,"
+        "\"path\":\"rotation\"}},"
         "{\"sampler\":1,\"target\":{\"node\":1,\"path\":\"scale\"}}]}]";
     return b.write(testDir(), name, members);
 }

@@ -1,12 +1,12 @@
 // Frames of animated scenes: turntables, tracks and glTF clips evaluated without a device, and
 // the animation block's validation errors.
+#include "anim/frame_scene.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
-
 #include <nlohmann/json.hpp>
 
-#include "anim/frame_scene.h"
 #include "anim_test_util.h"
 #include "scene/camera.h"
 #include "scene/scene_json.h"
@@ -16,7 +16,9 @@ namespace {
 
 using nlohmann::json;
 
-Scene parse(const std::string& text) { return parseScene(json::parse(text), {}, {}); }
+Scene parse(const std::string& text) {
+    return parseScene(json::parse(text), {}, {});
+}
 
 LoadedScene load(const Scene& scene) {
     RenderStats stats;
@@ -88,9 +90,11 @@ TEST(FrameScene, TracksSetValuesByTheirSetPaths) {
           {"path": "camera.fov", "keys": [{"time": 0, "value": 30}, {"time": 0.25, "value": 60}]}]}})"));
     const FrameEvaluator eval(loaded);
     eval.apply(loaded, 3);
-    for (const Material& m : loaded.models[0].model.materials) EXPECT_FLOAT_EQ(m.roughnessFactor, 0.3f);
+    for (const Material& m : loaded.models[0].model.materials)
+        EXPECT_FLOAT_EQ(m.roughnessFactor, 0.3f);
     EXPECT_EQ(loaded.scene.lights[0].position, glm::vec3(0, 3, 3));
-    EXPECT_FLOAT_EQ(loaded.scene.camera.fovDeg, 30.0f + 30.0f * 3.0f / 6.0f);  // 0.25 s at 24 fps = frame 6
+    EXPECT_FLOAT_EQ(loaded.scene.camera.fovDeg,
+                    30.0f + 30.0f * 3.0f / 6.0f);  // 0.25 s at 24 fps = frame 6
     eval.apply(loaded, 7);
     EXPECT_EQ(loaded.scene.lights[0].position, glm::vec3(1, 2, 3));
     EXPECT_FLOAT_EQ(loaded.scene.camera.fovDeg, 60.0f);
@@ -109,13 +113,15 @@ TEST(FrameScene, AFrameDependsOnlyOnItsNumber) {
     eval.apply(walked, 12);
     EXPECT_EQ(walked.models[0].transform, fresh.models[0].transform);
     for (size_t i = 0; i < fresh.models[0].model.materials.size(); ++i)
-        EXPECT_EQ(walked.models[0].model.materials[i].metallicFactor, fresh.models[0].model.materials[i].metallicFactor);
+        EXPECT_EQ(walked.models[0].model.materials[i].metallicFactor,
+                  fresh.models[0].model.materials[i].metallicFactor);
     EXPECT_EQ(sceneToJson(walked.scene), sceneToJson(fresh.scene));
 }
 
 TEST(FrameScene, GltfClipsPoseNodesAndSetTheLength) {
     const auto file = test::writeAnimatedTriangle("clip.gltf");
-    LoadedScene loaded = load(parse(R"({"version": 1, "models": [{"path": ")" + file.string() + R"("}],
+    LoadedScene loaded =
+        load(parse(R"({"version": 1, "models": [{"path": ")" + file.string() + R"("}],
         "animation": {"fps": 10, "gltf": {"animation": "move"}}})"));
     const FrameEvaluator eval(loaded);
     EXPECT_EQ(eval.frameCount(), 11);  // 1 s at 10 fps, both ends
@@ -125,7 +131,8 @@ TEST(FrameScene, GltfClipsPoseNodesAndSetTheLength) {
     EXPECT_NEAR(eval.framing().lo.x, 0.0f, 1e-6f);
     EXPECT_NEAR(eval.framing().hi.x, 3.0f, 1e-6f);
 
-    LoadedScene wrong = load(parse(R"({"version": 1, "models": [{"path": ")" + file.string() + R"("}],
+    LoadedScene wrong =
+        load(parse(R"({"version": 1, "models": [{"path": ")" + file.string() + R"("}],
         "animation": {"gltf": {"animation": "jump"}}})"));
     try {
         FrameEvaluator bad(wrong);
@@ -138,16 +145,24 @@ TEST(FrameScene, GltfClipsPoseNodesAndSetTheLength) {
 
 TEST(AnimationBlock, BadTracksAreErrorsWithJsonPointers) {
     const std::string base = R"({"version": 1, "models": [{"builtin": "sphere"}], "animation": )";
-    std::string e = errorOf(base + R"({"frames": 10, "tracks": [{"path": "models[0].materials.m0_r0.roughness", "keys": [[0, 0], [9, 2]]}]}})");
+    std::string e = errorOf(
+        base +
+        R"({"frames": 10, "tracks": [{"path": "models[0].materials.m0_r0.roughness", "keys": [[0, 0], [9, 2]]}]}})");
     EXPECT_NE(e.find("/animation/tracks/0/keys/1"), std::string::npos) << e;
     EXPECT_NE(e.find("out of range"), std::string::npos) << e;
-    e = errorOf(base + R"({"frames": 10, "tracks": [{"path": "camera.fov", "keys": [[0, "wide"]]}]}})");
+    e = errorOf(base +
+                R"({"frames": 10, "tracks": [{"path": "camera.fov", "keys": [[0, "wide"]]}]}})");
     EXPECT_NE(e.find("/animation/tracks/0/keys/0/1"), std::string::npos) << e;
-    e = errorOf(base + R"({"frames": 10, "tracks": [{"path": "lights[3].intensity", "keys": [[0, 1]]}]}})");
+    e = errorOf(
+        base + R"({"frames": 10, "tracks": [{"path": "lights[3].intensity", "keys": [[0, 1]]}]}})");
     EXPECT_NE(e.find("/animation/tracks/0/path"), std::string::npos) << e;
-    e = errorOf(base + R"({"frames": 10, "tracks": [{"path": "camera.fov", "keys": [[0, 30], [0, 40]]}]}})");
+    e = errorOf(
+        base +
+        R"({"frames": 10, "tracks": [{"path": "camera.fov", "keys": [[0, 30], [0, 40]]}]}})");
     EXPECT_NE(e.find("two keys at frame"), std::string::npos) << e;
-    e = errorOf(base + R"({"frames": 10, "tracks": [{"path": "camera.fov", "keys": [[0, 30], [5, [1, 2]]]}]}})");
+    e = errorOf(
+        base +
+        R"({"frames": 10, "tracks": [{"path": "camera.fov", "keys": [[0, 30], [5, [1, 2]]]}]}})");
     EXPECT_NE(e.find("/animation/tracks/0/keys/1"), std::string::npos) << e;
     e = errorOf(base + R"({"turntable": "camera"}})");
     EXPECT_NE(e.find("missing 'frames'"), std::string::npos) << e;

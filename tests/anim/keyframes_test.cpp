@@ -1,7 +1,7 @@
 // Track interpolation against closed forms.
-#include <gtest/gtest.h>
-
 #include "anim/keyframes.h"
+
+#include <gtest/gtest.h>
 
 namespace pbr::anim {
 namespace {
@@ -14,10 +14,13 @@ TrackDesc track(TrackInterpolation interpolation, std::vector<std::pair<float, f
     return t;
 }
 
-float at(const TrackDesc& t, float frame) { return sampleTrack(t, frame).front(); }
+float at(const TrackDesc& t, float frame) {
+    return sampleTrack(t, frame).front();
+}
 
 TEST(Keyframes, HoldsOutsideTheKeys) {
-    for (auto mode : {TrackInterpolation::Step, TrackInterpolation::Linear, TrackInterpolation::Smooth, TrackInterpolation::Ease}) {
+    for (auto mode : {TrackInterpolation::Step, TrackInterpolation::Linear,
+                      TrackInterpolation::Smooth, TrackInterpolation::Ease}) {
         const TrackDesc t = track(mode, {{10, 2}, {20, 4}});
         EXPECT_EQ(at(t, 0), 2.0f);
         EXPECT_EQ(at(t, 30), 4.0f);
@@ -29,7 +32,8 @@ TEST(Keyframes, HoldsOutsideTheKeys) {
 TEST(Keyframes, StepLinearAndEase) {
     EXPECT_EQ(at(track(TrackInterpolation::Step, {{0, 1}, {10, 5}}), 9.99f), 1.0f);
     EXPECT_FLOAT_EQ(at(track(TrackInterpolation::Linear, {{0, 0}, {29, 1}}), 14.5f), 0.5f);
-    EXPECT_FLOAT_EQ(at(track(TrackInterpolation::Linear, {{0, 0}, {10, 1}, {20, -1}}), 15.0f), 0.0f);
+    EXPECT_FLOAT_EQ(at(track(TrackInterpolation::Linear, {{0, 0}, {10, 1}, {20, -1}}), 15.0f),
+                    0.0f);
     // ease: 3t² − 2t³ at t = 0.25 is 0.15625.
     EXPECT_FLOAT_EQ(at(track(TrackInterpolation::Ease, {{0, 0}, {4, 8}}), 1.0f), 8.0f * 0.15625f);
     EXPECT_FLOAT_EQ(easeInOut(0.5f), 0.5f);

@@ -16,7 +16,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+bool contains(const std::string& s, const std::string& part) {
+    return s.find(part) != std::string::npos;
+}
 
 // 6 frames: the camera orbits 180°, the light dims, the sphere's roughness rises.
 const char* kScene = R"({"version": 1,
@@ -28,18 +30,22 @@ const char* kScene = R"({"version": 1,
     "tracks": [{"path": "lights[0].intensity", "keys": [[0, 2], [5, 0.5]]},
                {"path": "models[0].materials.m0_r0.roughness", "interpolation": "smooth", "keys": [[0, 0.1], [5, 0.9]]}]}})";
 
-fs::path writeScene(const fs::path& dir, const std::string& name = "anim.json", const char* text = kScene) {
+fs::path writeScene(const fs::path& dir, const std::string& name = "anim.json",
+                    const char* text = kScene) {
     std::ofstream(dir / name) << text;
     return dir / name;
 }
 
-std::string frameName(const fs::path& dir, const std::string& stem, int frame, const char* ext = ".exr") {
+std::string frameName(const fs::path& dir, const std::string& stem, int frame,
+                      const char* ext = ".exr") {
     char buf[32];
     std::snprintf(buf, sizeof buf, "_%04d", frame);
     return (dir / (stem + buf + ext)).string();
 }
 
-std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
+std::string q(const fs::path& p) {
+    return "'" + p.string() + "'";
+}
 
 // Bit-identical pixels (files differ anyway: EXR headers carry a capture date).
 bool samePixels(const fs::path& a, const fs::path& b) {
@@ -51,14 +57,17 @@ bool samePixels(const fs::path& a, const fs::path& b) {
 TEST(CliBatch, RendersEveryFrameToAPattern) {
     const auto dir = freshTempDir("batch_all");
     const auto scene = writeScene(dir);
-    const RunResult r = runPbrender("render " + q(scene) + " -o " + q(dir / "f_####.exr") + " -o " + q(dir / "f_%04d.png"));
+    const RunResult r = runPbrender("render " + q(scene) + " -o " + q(dir / "f_####.exr") + " -o " +
+                                    q(dir / "f_%04d.png"));
     ASSERT_EQ(r.exitCode, 0) << r.err;
     for (int f = 0; f < 6; ++f) {
         EXPECT_TRUE(fs::exists(frameName(dir, "f", f))) << f;
         EXPECT_TRUE(fs::exists(frameName(dir, "f", f, ".png"))) << f;
     }
     EXPECT_FALSE(fs::exists(frameName(dir, "f", 6)));
-    EXPECT_TRUE(contains(r.err, "frame 5 done (6/6)")) << "plain progress lines when stderr is not a terminal\n" << r.err;
+    EXPECT_TRUE(contains(r.err, "frame 5 done (6/6)"))
+        << "plain progress lines when stderr is not a terminal\n"
+        << r.err;
     // Frames differ: the animation really moves.
     EXPECT_FALSE(samePixels(frameName(dir, "f", 0), frameName(dir, "f", 3)));
 }
@@ -70,22 +79,40 @@ TEST(CliBatch, SeveralFramesNeedAPattern) {
     EXPECT_TRUE(contains(r.err, "still.png")) << r.err;
     EXPECT_TRUE(contains(r.err, "####")) << r.err;
     EXPECT_FALSE(fs::exists(dir / "still.png"));
-    EXPECT_EQ(runPbrender("render " + q(writeScene(dir)) + " --frames 2-9 -o " + q(dir / "f_##.png")).exitCode, 2);
-    EXPECT_EQ(runPbrender("render " + q(writeScene(dir)) + " --frame 1 --frames 0-2 -o " + q(dir / "f_##.png")).exitCode, 2);
+    EXPECT_EQ(
+        runPbrender("render " + q(writeScene(dir)) + " --frames 2-9 -o " + q(dir / "f_##.png"))
+            .exitCode,
+        2);
+    EXPECT_EQ(runPbrender("render " + q(writeScene(dir)) + " --frame 1 --frames 0-2 -o " +
+                          q(dir / "f_##.png"))
+                  .exitCode,
+              2);
     // One frame of an animation may go to a plain name.
-    EXPECT_EQ(runPbrender("render " + q(writeScene(dir)) + " --frame 4 -o " + q(dir / "still.png")).exitCode, 0);
+    EXPECT_EQ(runPbrender("render " + q(writeScene(dir)) + " --frame 4 -o " + q(dir / "still.png"))
+                  .exitCode,
+              0);
     EXPECT_TRUE(fs::exists(dir / "still.png"));
 }
 
 TEST(CliBatch, AFrameAloneIsBitIdenticalToTheSameFrameInARange) {
     const auto dir = freshTempDir("batch_alone");
     const auto scene = writeScene(dir);
-    ASSERT_EQ(runPbrender("render --float " + q(scene) + " --frames 0-5 -o " + q(dir / "range_####.exr")).exitCode, 0);
+    ASSERT_EQ(
+        runPbrender("render --float " + q(scene) + " --frames 0-5 -o " + q(dir / "range_####.exr"))
+            .exitCode,
+        0);
     for (int f : {4, 1}) {
-        ASSERT_EQ(runPbrender("render --float " + q(scene) + " --frame " + std::to_string(f) + " -o " + q(dir / "alone_####.exr")).exitCode, 0);
-        EXPECT_TRUE(samePixels(frameName(dir, "alone", f), frameName(dir, "range", f))) << "frame " << f;
+        ASSERT_EQ(runPbrender("render --float " + q(scene) + " --frame " + std::to_string(f) +
+                              " -o " + q(dir / "alone_####.exr"))
+                      .exitCode,
+                  0);
+        EXPECT_TRUE(samePixels(frameName(dir, "alone", f), frameName(dir, "range", f)))
+            << "frame " << f;
     }
-    ASSERT_EQ(runPbrender("render --float " + q(scene) + " --frames 1-5:2 -o " + q(dir / "step_####.exr")).exitCode, 0);
+    ASSERT_EQ(
+        runPbrender("render --float " + q(scene) + " --frames 1-5:2 -o " + q(dir / "step_####.exr"))
+            .exitCode,
+        0);
     EXPECT_FALSE(fs::exists(frameName(dir, "step", 2)));
     EXPECT_TRUE(samePixels(frameName(dir, "step", 5), frameName(dir, "range", 5)));
 }
@@ -93,25 +120,39 @@ TEST(CliBatch, AFrameAloneIsBitIdenticalToTheSameFrameInARange) {
 TEST(CliBatch, ShardsReassembleExactlyTheSingleProcessFrames) {
     const auto dir = freshTempDir("batch_shards");
     const auto scene = writeScene(dir);
-    ASSERT_EQ(runPbrender("render --float " + q(scene) + " -o " + q(dir / "one_####.exr")).exitCode, 0);
+    ASSERT_EQ(runPbrender("render --float " + q(scene) + " -o " + q(dir / "one_####.exr")).exitCode,
+              0);
     for (int i = 1; i <= 4; ++i)  // 6 frames over 4 shards: sizes 1, 2, 1, 2
-        ASSERT_EQ(runPbrender("render --float " + q(scene) + " --shard " + std::to_string(i) + "/4 -o " + q(dir / "sh_####.exr")).exitCode, 0);
-    for (int f = 0; f < 6; ++f) EXPECT_TRUE(samePixels(frameName(dir, "sh", f), frameName(dir, "one", f))) << f;
-    EXPECT_EQ(runPbrender("render --float " + q(scene) + " --shard 5/4 -o " + q(dir / "x_####.exr")).exitCode, 2);
+        ASSERT_EQ(runPbrender("render --float " + q(scene) + " --shard " + std::to_string(i) +
+                              "/4 -o " + q(dir / "sh_####.exr"))
+                      .exitCode,
+                  0);
+    for (int f = 0; f < 6; ++f)
+        EXPECT_TRUE(samePixels(frameName(dir, "sh", f), frameName(dir, "one", f))) << f;
+    EXPECT_EQ(runPbrender("render --float " + q(scene) + " --shard 5/4 -o " + q(dir / "x_####.exr"))
+                  .exitCode,
+              2);
 }
 
 TEST(CliBatch, ParallelShardsWithGnuParallel) {
-    if (std::system("command -v parallel >/dev/null 2>&1") != 0) GTEST_SKIP() << "GNU parallel is not installed (tools/debian-packages.txt)";
+    if (std::system("command -v parallel >/dev/null 2>&1") != 0)
+        GTEST_SKIP() << "GNU parallel is not installed (tools/debian-packages.txt)";
     const auto dir = freshTempDir("batch_parallel");
     const auto scene = writeScene(dir);
-    ASSERT_EQ(runPbrender("render --float " + q(scene) + " -o " + q(dir / "one_####.exr")).exitCode, 0);
-    const std::string cmd = "cd " + q(dir) + " && XDG_CACHE_HOME='" PBR_BINARY_DIR "/test-cache' parallel --halt now,fail=1 -j3 '" PBRENDER_EXE
-                            "' -q render --float anim.json --shard {}/3 -o 'par_####.exr' ::: 1 2 3";
+    ASSERT_EQ(runPbrender("render --float " + q(scene) + " -o " + q(dir / "one_####.exr")).exitCode,
+              0);
+    const std::string cmd =
+        "cd " + q(dir) +
+        " && XDG_CACHE_HOME='" PBR_BINARY_DIR
+        "/test-cache' parallel --halt now,fail=1 -j3 '" PBRENDER_EXE
+        "' -q render --float anim.json --shard {}/3 -o 'par_####.exr' ::: 1 2 3";
     ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
     size_t files = 0;
-    for (const auto& e : fs::directory_iterator(dir)) files += e.path().filename().string().rfind("par_", 0) == 0;
+    for (const auto& e : fs::directory_iterator(dir))
+        files += e.path().filename().string().rfind("par_", 0) == 0;
     EXPECT_EQ(files, 6u);
-    for (int f = 0; f < 6; ++f) EXPECT_TRUE(samePixels(frameName(dir, "par", f), frameName(dir, "one", f))) << f;
+    for (int f = 0; f < 6; ++f)
+        EXPECT_TRUE(samePixels(frameName(dir, "par", f), frameName(dir, "one", f))) << f;
 }
 
 TEST(CliBatch, SkipExistingResumesOnlyMissingFrames) {
@@ -123,12 +164,14 @@ TEST(CliBatch, SkipExistingResumesOnlyMissingFrames) {
     fs::remove(frameName(dir, "r", 5));
     const auto kept = fs::last_write_time(frameName(dir, "r", 3));
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    const RunResult r = runPbrender("render " + q(scene) + " --skip-existing -o " + q(dir / "r_####.exr"));
+    const RunResult r =
+        runPbrender("render " + q(scene) + " --skip-existing -o " + q(dir / "r_####.exr"));
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_TRUE(contains(r.err, "4 skipped")) << r.err;
     EXPECT_TRUE(samePixels(frameName(dir, "r", 2), dir / "frame2.exr"));
     EXPECT_TRUE(fs::exists(frameName(dir, "r", 5)));
-    EXPECT_EQ(fs::last_write_time(frameName(dir, "r", 3)), kept) << "an existing frame was rewritten";
+    EXPECT_EQ(fs::last_write_time(frameName(dir, "r", 3)), kept)
+        << "an existing frame was rewritten";
 }
 
 TEST(CliBatch, SeveralScenesShareOneCallWithTheirOwnOutputs) {
@@ -136,7 +179,8 @@ TEST(CliBatch, SeveralScenesShareOneCallWithTheirOwnOutputs) {
     const auto a = writeScene(dir, "a.json");
     const auto b = writeScene(dir, "b.json", R"({"version": 1, "models": [{"builtin": "sphere"}],
         "render": {"width": 32, "height": 32, "msaa": 1, "ibl": "off"}})");
-    const RunResult r = runPbrender("render " + q(a) + " " + q(b) + " -o " + q(dir / "{scene}_####.exr") + " --stats " + q(dir / "s.json"));
+    const RunResult r = runPbrender("render " + q(a) + " " + q(b) + " -o " +
+                                    q(dir / "{scene}_####.exr") + " --stats " + q(dir / "s.json"));
     ASSERT_EQ(r.exitCode, 0) << r.err;
     for (int f = 0; f < 6; ++f) EXPECT_TRUE(fs::exists(frameName(dir, "a", f))) << f;
     EXPECT_TRUE(fs::exists(dir / "b_0000.exr"));
@@ -147,14 +191,16 @@ TEST(CliBatch, SeveralScenesShareOneCallWithTheirOwnOutputs) {
     EXPECT_TRUE(contains(stats, "\"frames\"")) << stats;
     EXPECT_TRUE(contains(stats, "\"perFrameMedianMs\"")) << stats;
     EXPECT_TRUE(contains(stats, "\"wait\"")) << stats;
-    const RunResult clash = runPbrender("render " + q(a) + " " + q(b) + " -o " + q(dir / "same_####.exr"));
+    const RunResult clash =
+        runPbrender("render " + q(a) + " " + q(b) + " -o " + q(dir / "same_####.exr"));
     EXPECT_EQ(clash.exitCode, 2);
     EXPECT_TRUE(contains(clash.err, "{scene}")) << clash.err;
 }
 
 TEST(CliBatch, BadTrackIsBadInputWithItsPointer) {
     const auto dir = freshTempDir("batch_badtrack");
-    const auto scene = writeScene(dir, "bad.json", R"({"version": 1, "models": [{"builtin": "sphere"}],
+    const auto scene =
+        writeScene(dir, "bad.json", R"({"version": 1, "models": [{"builtin": "sphere"}],
         "animation": {"frames": 3, "tracks": [{"path": "camera.fov", "keys": [[0, 40], [2, 400]]}]}})");
     const RunResult r = runPbrender("render " + q(scene) + " -o " + q(dir / "f_#.png"));
     EXPECT_EQ(r.exitCode, 2);
@@ -167,25 +213,32 @@ TEST(CliBatch, VideoHasEveryFrame) {
         GTEST_SKIP() << "ffmpeg is not installed (tools/debian-packages.txt)";
     const auto dir = freshTempDir("batch_video");
     const auto scene = writeScene(dir);
-    const RunResult r = runPbrender("render " + q(scene) + " -o " + q(dir / "v_####.png") + " --video " + q(dir / "v.mp4"));
+    const RunResult r = runPbrender("render " + q(scene) + " -o " + q(dir / "v_####.png") +
+                                    " --video " + q(dir / "v.mp4"));
     ASSERT_EQ(r.exitCode, 0) << r.err;
-    const RunResult probe = runPbrender("--version");  // keeps runPbrender's temp naming; ffprobe below
+    const RunResult probe =
+        runPbrender("--version");  // keeps runPbrender's temp naming; ffprobe below
     (void)probe;
-    const std::string cmd = "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
-                            "stream=nb_read_frames,codec_name,pix_fmt,r_frame_rate -of csv=p=0 " + q(dir / "v.mp4") +
-                            " > " + q(dir / "probe.txt");
+    const std::string cmd =
+        "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+        "stream=nb_read_frames,codec_name,pix_fmt,r_frame_rate -of csv=p=0 " +
+        q(dir / "v.mp4") + " > " + q(dir / "probe.txt");
     ASSERT_EQ(std::system(cmd.c_str()), 0);
     EXPECT_EQ(readFile(dir / "probe.txt"), "h264,yuv420p,12/1,6\n");
     // Resuming with every frame present still makes the whole video, from the files.
     fs::remove(dir / "v.mp4");
-    ASSERT_EQ(runPbrender("render " + q(scene) + " --skip-existing -o " + q(dir / "v_####.png") + " --video " + q(dir / "v.mp4")).exitCode, 0);
+    ASSERT_EQ(runPbrender("render " + q(scene) + " --skip-existing -o " + q(dir / "v_####.png") +
+                          " --video " + q(dir / "v.mp4"))
+                  .exitCode,
+              0);
     ASSERT_EQ(std::system(cmd.c_str()), 0);
     EXPECT_EQ(readFile(dir / "probe.txt"), "h264,yuv420p,12/1,6\n");
 }
 
 TEST(CliBatch, VideoWithoutFfmpegIsAClearError) {
     const auto dir = freshTempDir("batch_noffmpeg");
-    const RunResult r = runPbrender("render " + q(writeScene(dir)) + " -o " + q(dir / "v_####.png") + " --video " + q(dir / "v.mp4"),
+    const RunResult r = runPbrender("render " + q(writeScene(dir)) + " -o " +
+                                        q(dir / "v_####.png") + " --video " + q(dir / "v.mp4"),
                                     "PATH=/nonexistent PBRENDER_FFMPEG=");
     EXPECT_EQ(r.exitCode, 2);
     EXPECT_TRUE(contains(r.err, "ffmpeg")) << r.err;

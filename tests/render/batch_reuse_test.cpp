@@ -42,7 +42,8 @@ TEST(BatchReuse, MaterialFactorChangeRewritesUniformsOnly) {
 
     Scene changed = scene;
     material0(changed).roughnessFactor = 0.8f;
-    EXPECT_TRUE(bitIdentical(after, render(changed))) << "in-place update differs from a fresh upload";
+    EXPECT_TRUE(bitIdentical(after, render(changed)))
+        << "in-place update differs from a fresh upload";
 }
 
 TEST(BatchReuse, EnvironmentRotationDoesNotRebuildTheEnvironment) {
@@ -68,7 +69,8 @@ TEST(BatchReuse, SlotsHoldTheirFrameWhileTheOtherRenders) {
     loaded.scene.lights[0].intensity = 3.0f;
     const Renderer::Pixels b = sharedRenderer().renderToSlot(loaded, 1, stats);
     EXPECT_NE(a.data, b.data);
-    EXPECT_TRUE(std::equal(first.begin(), first.end(), a.data)) << "rendering slot 1 overwrote slot 0";
+    EXPECT_TRUE(std::equal(first.begin(), first.end(), a.data))
+        << "rendering slot 1 overwrote slot 0";
     EXPECT_FALSE(std::equal(first.begin(), first.end(), b.data));
 }
 
