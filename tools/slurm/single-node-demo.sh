@@ -6,7 +6,7 @@
 #   tools/slurm/single-node-demo.sh [BUILD_DIR]
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
-build="${1:-$root/build}"
+build="$(cd "${1:-$root/build}" && pwd)"
 pbrender="$build/pbrender"
 [[ -x "$pbrender" ]] || { echo "no $pbrender: build first" >&2; exit 1; }
 [[ $(id -u) -eq 0 ]] || { echo "needs root (starts munged, slurmctld, slurmd)" >&2; exit 1; }
@@ -21,9 +21,14 @@ host="$(hostname -s)"
 cpus="$(nproc)"
 conf="$work/slurm.conf"
 cleanup() {
-  [[ -f "$work/slurmd.pid" ]] && kill "$(cat "$work/slurmd.pid")" 2>/dev/null || true
-  [[ -f "$work/slurmctld.pid" ]] && kill "$(cat "$work/slurmctld.pid")" 2>/dev/null || true
-  [[ -f "$work/munged.pid" ]] && kill "$(cat "$work/munged.pid")" 2>/dev/null || true
+  SLURM_CONF="$conf" scontrol shutdown >/dev/null 2>&1 || true  # slurmctld and slurmd
+  for _ in $(seq 1 10); do
+    [[ -f "$work/slurmctld.pid" ]] && kill -0 "$(cat "$work/slurmctld.pid")" 2>/dev/null || break
+    sleep 1
+  done
+  for daemon in slurmd slurmctld munged; do
+    [[ -f "$work/$daemon.pid" ]] && kill "$(cat "$work/$daemon.pid")" 2>/dev/null || true
+  done
 }
 trap cleanup EXIT
 
