@@ -15,6 +15,8 @@ constexpr const char* kFooter = R"(Examples:
   pbrender render -o out/spheres.png -o out/spheres.exr     # the built-in sphere grid
   pbrender render scenes/damaged-helmet.json -o helmet.png --width 1024 --height 1024
   pbrender render scene.json --set camera.fov=30 --set 'lights[0].color=[1,0.8,0.6]' -o a.exr
+  pbrender render scenes/helmet-turntable.json -o frames/helmet_####.png --video helmet.mp4
+  pbrender render scenes/helmet-turntable.json --shard 2/8 --skip-existing -o frames/helmet_####.png
   pbrender compare golden.exr candidate.exr --flip-mean 0.01 --diff diff.png
   pbrender validate scenes/*.json
   pbrender info
