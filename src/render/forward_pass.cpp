@@ -1,5 +1,7 @@
 #include "render/forward_pass.h"
 
+#include <algorithm>
+
 namespace pbr {
 namespace {
 
@@ -46,22 +48,33 @@ void recordForwardPass(const vk::raii::CommandBuffer& cmd, const FrameTargets& t
     cmd.setViewport(0, vk::Viewport{0.0f, 0.0f, float(extent.width), float(extent.height), 0.0f, 1.0f});
     cmd.setScissor(0, vk::Rect2D{{0, 0}, extent});
     cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *pipes.layout, 0, {frameSet}, {});
-    if (r.background == BackgroundKind::Environment) {
-        cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *pipes.sky);
-        cmd.draw(3, 1, 0, 0);
-    }
     vk::Pipeline bound{};
-    for (const Draw& d : draws) {
-        const vk::Pipeline wanted = d.blend ? *pipes.blend : *pipes.opaque;
-        if (wanted != bound) cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, bound = wanted);
-        cmd.setCullMode(d.doubleSided ? vk::CullModeFlagBits::eNone : vk::CullModeFlagBits::eBack);
-        cmd.setFrontFace(d.mirrored ? vk::FrontFace::eClockwise : vk::FrontFace::eCounterClockwise);
-        cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *pipes.layout, 1, {d.material}, {});
-        cmd.pushConstants<DrawConstants>(*pipes.layout, vk::ShaderStageFlagBits::eVertex, 0, d.constants);
-        cmd.bindVertexBuffers(0, {d.vertices}, {vk::DeviceSize(0)});
-        cmd.bindIndexBuffer(d.indices, 0, vk::IndexType::eUint32);
-        cmd.drawIndexed(d.indexCount, 1, 0, 0, 0);
+    auto drawAll = [&](std::span<const Draw> list) {
+        for (const Draw& d : list) {
+            const vk::Pipeline wanted = d.blend ? *pipes.blend : *pipes.opaque;
+            if (wanted != bound) cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, bound = wanted);
+            cmd.setCullMode(d.doubleSided ? vk::CullModeFlagBits::eNone : vk::CullModeFlagBits::eBack);
+            cmd.setFrontFace(d.mirrored ? vk::FrontFace::eClockwise : vk::FrontFace::eCounterClockwise);
+            cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *pipes.layout, 1, {d.material}, {});
+            cmd.pushConstants<DrawConstants>(*pipes.layout, vk::ShaderStageFlagBits::eVertex, 0, d.constants);
+            cmd.bindVertexBuffers(0, {d.vertices}, {vk::DeviceSize(0)});
+            cmd.bindIndexBuffer(d.indices, 0, vk::IndexType::eUint32);
+            cmd.drawIndexed(d.indexCount, 1, 0, 0, 0);
+        }
+    };
+    // Opaque and masked first, then the sky only where they left the cleared depth (its viewport
+    // puts it at depth 1 and it tests LESS_OR_EQUAL without writing), so covered pixels never run
+    // the sky shader; samples it does reach get the same colour as when it was drawn first. Then
+    // blended draws over both.
+    const auto firstBlend = std::find_if(draws.begin(), draws.end(), [](const Draw& d) { return d.blend; });
+    drawAll(std::span(draws.begin(), firstBlend));
+    if (r.background == BackgroundKind::Environment) {
+        cmd.setViewport(0, vk::Viewport{0.0f, 0.0f, float(extent.width), float(extent.height), 1.0f, 1.0f});
+        cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, bound = *pipes.sky);
+        cmd.draw(3, 1, 0, 0);
+        cmd.setViewport(0, vk::Viewport{0.0f, 0.0f, float(extent.width), float(extent.height), 0.0f, 1.0f});
     }
+    drawAll(std::span(firstBlend, draws.end()));
     cmd.endRendering();
     const gpu::Image& result = t.result();
     gpu::transition(cmd, result, vk::ImageLayout::eColorAttachmentOptimal, vk::ImageLayout::eTransferSrcOptimal);

@@ -1,5 +1,6 @@
-// Records one frame of the forward pass: clear, sky, opaque and masked draws, blended draws (in
-// the order given: the caller sorts them back to front), MSAA resolve, copy to the readback buffer.
+// Records one frame of the forward pass: clear, opaque and masked draws, the sky where they left
+// the background, blended draws (in the order given: the caller sorts them back to front), MSAA
+// resolve, copy to the readback buffer.
 #pragma once
 
 #include <span>

@@ -92,7 +92,8 @@ Pipelines::Pipelines(const gpu::Context& ctx, vk::SampleCountFlagBits sampleCoun
     skyDesc.depthFormat = kDepthFormat;
     skyDesc.samples = samples;
     skyDesc.cullMode = vk::CullModeFlagBits::eNone;
-    skyDesc.depthTest = false;
+    skyDesc.depthTest = true;  // drawn after opaque geometry at depth 1: only where nothing was drawn
+    skyDesc.depthCompare = vk::CompareOp::eLessOrEqual;
     skyDesc.depthWrite = false;
     sky = gpu::createGraphicsPipeline(device, skyDesc);
 }
