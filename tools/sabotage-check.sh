@@ -3,21 +3,24 @@
 # each break: the evidence that the suite's oracles can fail for the right reason
 # (docs/golden-tests.md, "Sabotage table"). Not part of ctest (it rebuilds once per sabotage).
 #
-#   tools/sabotage-check.sh [--keep] [NAME...]        (no NAME: all)
+#   tools/sabotage-check.sh [--keep] [--with-cli] [NAME...]        (no NAME: all)
 #
 # Works in a scratch git worktree of HEAD beside the repository (../pbrender-sabotage, removed at
 # the end unless --keep), builds there, and for each sabotage: resets the tree, applies one edit,
-# checks the edit took, rebuilds, runs every ctest test except the golden ones (-LE golden) and
-# prints the failing tests. Ends with a markdown table; a sabotage no test catches exits 1.
+# checks the edit took, rebuilds, runs every ctest test except the golden ones and the slower CLI
+# ones (-LE 'golden|cli'; --with-cli includes the CLI tests) and prints the failing tests. Ends
+# with a markdown table; a sabotage no test catches exits 1.
 set -uo pipefail
 repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 scratch="$(cd "$repo/.." && pwd)/pbrender-sabotage"
 keep=0
+exclude='golden|cli'
 wanted=()
 while [[ $# -gt 0 ]]; do
     case "$1" in
         --keep) keep=1 ;;
-        -h|--help) sed -n '2,11p' "${BASH_SOURCE[0]}"; exit 0 ;;
+        --with-cli) exclude='golden' ;;
+        -h|--help) sed -n '2,12p' "${BASH_SOURCE[0]}"; exit 0 ;;
         *) wanted+=("$1") ;;
     esac
     shift
@@ -63,7 +66,7 @@ for entry in "${sabotages[@]}"; do
         rows+=("| $name | $what | (does not build: see $name.build.log) |")
         continue
     fi
-    (cd "$scratch/build" && ctest -j2 -LE golden --timeout 600 >"$name.ctest.log" 2>&1)
+    (cd "$scratch/build" && ctest -j2 -LE "$exclude" --timeout 600 >"$name.ctest.log" 2>&1)
     failed="$(grep -E '^\s+[0-9]+ - ' "$scratch/build/$name.ctest.log" | sed -E 's/^\s+[0-9]+ - ([^ ]+).*/\1/' | sort -u)"
     count="$(grep -c . <<<"$failed")"
     [[ -z "$failed" ]] && count=0

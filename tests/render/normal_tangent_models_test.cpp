@@ -20,9 +20,12 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <functional>
 #include <vector>
 
 #include "assets/asset_root.h"
+#include "image/image_io.h"
+#include "image/tonemap.h"
 #include "render_test_util.h"
 
 namespace {
@@ -35,28 +38,29 @@ struct Cell {
     int height() const { return y1 - y0 + 1; }
 };
 
-// Connected regions of covered pixels (4-neighbourhood) that are roughly square and not tiny.
-std::vector<Cell> findCells(const pbr::Image& image) {
-    std::vector<int> label(image.pixelCount(), -1);
+// Connected regions of pixels where covered(x, y) (4-neighbourhood) that are roughly square and
+// not tiny: the models' cells.
+std::vector<Cell> findCells(int width, int height, const std::function<bool(int, int)>& covered) {
+    std::vector<int> label(size_t(width) * height, -1);
     std::vector<Cell> cells;
     std::vector<int> stack;
-    for (int start = 0; start < int(image.pixelCount()); ++start) {
-        if (label[start] >= 0 || image.pixels[size_t(start) * 4 + 3] <= 0.5f) continue;
-        Cell c{image.width, image.height, -1, -1};
+    for (int start = 0; start < width * height; ++start) {
+        if (label[start] >= 0 || !covered(start % width, start / width)) continue;
+        Cell c{width, height, -1, -1};
         int area = 0;
         stack.push_back(start);
         label[start] = int(cells.size());
         while (!stack.empty()) {
             const int p = stack.back();
             stack.pop_back();
-            const int x = p % image.width, y = p / image.width;
+            const int x = p % width, y = p / width;
             ++area;
             c = {std::min(c.x0, x), std::min(c.y0, y), std::max(c.x1, x), std::max(c.y1, y)};
             for (const auto& [dx, dy] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}}) {
                 const int nx = x + dx, ny = y + dy;
-                if (nx < 0 || ny < 0 || nx >= image.width || ny >= image.height) continue;
-                const int q = ny * image.width + nx;
-                if (label[q] >= 0 || image.pixels[size_t(q) * 4 + 3] <= 0.5f) continue;
+                if (nx < 0 || ny < 0 || nx >= width || ny >= height) continue;
+                const int q = ny * width + nx;
+                if (label[q] >= 0 || !covered(nx, ny)) continue;
                 label[q] = int(cells.size());
                 stack.push_back(q);
             }
@@ -66,6 +70,10 @@ std::vector<Cell> findCells(const pbr::Image& image) {
     }
     cells.erase(std::remove_if(cells.begin(), cells.end(), [](const Cell& c) { return c.x1 < 0; }), cells.end());
     return cells;
+}
+
+std::vector<Cell> coveredCells(const pbr::Image& image) {
+    return findCells(image.width, image.height, [&](int x, int y) { return image.at(x, y)[3] > 0.5f; });
 }
 
 // Rows of cells, each split into groups of cells less than half a cell apart.
@@ -122,7 +130,7 @@ TEST_P(NormalTangentModels, NormalMappedCellsMatchTheirGeometry) {
     scene.render.view = pbr::DebugView::Normal;
     const pbr::Image image = render(scene);
 
-    const std::vector<std::vector<Cell>> groups = groupsOf(findCells(image));
+    const std::vector<std::vector<Cell>> groups = groupsOf(coveredCells(image));
     const glm::vec3 flat(0.0f, 0.0f, c.cameraZ > 0.0f ? 1.0f : -1.0f);
     int compared = 0;
     double worst = 0.0;
@@ -151,5 +159,103 @@ INSTANTIATE_TEST_SUITE_P(
     [](const auto& p) {
         return std::string(std::string(p.param.model).find("Mirror") != std::string::npos ? "Mirror" : "Generated") + (p.param.cameraZ > 0 ? "Front" : "Back");
     });
+
+// The Khronos reference screenshots, as a loose check that does not depend on matching their
+// viewer's environment, tone mapping or framing: the same group consistency measured in display
+// colours — each cell as an 8 × 8 grid of block means, the mean absolute RGB difference (0–1)
+// between a cell's blocks and its group's first cell's, averaged over all groups. The correct
+// screenshots score low and the deliberately wrong ones high (measured: NormalTangentTest 0.019 vs
+// flipped-Y 0.058; NormalTangentMirrorTest 0.030 vs flipped-Y 0.068 and supplied-tangents-ignored
+// 0.092). pbrender's lit render (rooitou_park, an outdoor panorama with a horizon like the
+// screenshots', split-sum, Khronos PBR Neutral; cells from coverage over a transparent background)
+// must score closer to the correct screenshot than to every failure one: measured 0.017 and 0.032;
+// with the normal map's green channel flipped 0.077 and 0.100. Reference cells are the regions
+// that differ from the corner's background colour, ignoring the failure images' red borders.
+double groupColourDifference(const pbr::Image& display, const std::vector<std::vector<Cell>>& groups) {
+    // Each cell as an 8 × 8 grid of block means: the comparison is about where the horizon and the
+    // highlights are in a cell, not about single-pixel registration between two cells.
+    constexpr int kBlocks = 8;
+    const auto blocks = [&](const Cell& c) {
+        std::vector<glm::vec3> b(kBlocks * kBlocks, glm::vec3(0.0f));
+        std::vector<int> n(b.size(), 0);
+        for (int y = 0; y < c.height(); ++y)
+            for (int x = 0; x < c.width(); ++x) {
+                const size_t i = size_t(y * kBlocks / c.height()) * kBlocks + size_t(x * kBlocks / c.width());
+                const float* p = display.at(c.x0 + x, c.y0 + y);
+                b[i] += glm::vec3(p[0], p[1], p[2]);
+                ++n[i];
+            }
+        for (size_t i = 0; i < b.size(); ++i) b[i] /= float(std::max(n[i], 1));
+        return b;
+    };
+    double sum = 0.0;
+    int pairs = 0;
+    for (const auto& group : groups) {
+        const std::vector<glm::vec3> first = blocks(group[0]);
+        for (size_t i = 1; i < group.size(); ++i) {
+            const std::vector<glm::vec3> other = blocks(group[i]);
+            double d = 0.0;
+            for (size_t k = 0; k < first.size(); ++k) {
+                const glm::vec3 e = glm::abs(first[k] - other[k]);
+                d += (e.x + e.y + e.z) / 3.0;
+            }
+            sum += d / double(first.size());
+            ++pairs;
+        }
+    }
+    return pairs > 0 ? sum / pairs : -1.0;
+}
+
+double screenshotScore(const std::filesystem::path& file) {
+    const pbr::Image ref = pbr::readImageRaw(file);
+    const float* bg = ref.at(2, 2);
+    const auto cellPixel = [&](int x, int y) {
+        const float* p = ref.at(x, y);
+        if (p[0] > 0.67f && p[1] < 0.43f && p[2] < 0.43f) return false;  // the red emphasis borders
+        return std::abs(p[0] - bg[0]) + std::abs(p[1] - bg[1]) + std::abs(p[2] - bg[2]) > 60.0f / 255.0f;
+    };
+    return groupColourDifference(ref, groupsOf(findCells(ref.width, ref.height, cellPixel)));
+}
+
+struct ScreenshotCase {
+    const char* model;
+    float cameraZ;
+    const char* correct;
+    std::vector<const char*> failures;
+};
+
+TEST(NormalTangentScreenshots, RenderIsCloserToTheCorrectScreenshotThanToTheFailures) {
+    const std::filesystem::path root = pbr::test::assetRoot();
+    if (root.empty()) GTEST_SKIP() << "shared test assets not found (set PBRENDER_ASSET_ROOT to a folder with models/)";
+    const std::vector<ScreenshotCase> cases = {
+        {"NormalTangentTest/glTF/NormalTangentTest.gltf", 14.0f, "NormalTangentTest_screenshot-larger.png",
+         {"NormalTangentTest_incorrect-flipped-y.png"}},
+        {"NormalTangentMirrorTest/glTF/NormalTangentMirrorTest.gltf", 18.0f, "NormalTangentMirrorTest_screenshot-larger.png",
+         {"NormalTangentMirrorTest_incorrect-flipped-y.png", "NormalTangentMirrorTest_supplied-tangents-ignored.png"}}};
+    for (const ScreenshotCase& c : cases) {
+        pbr::Scene scene = darkSphereScene(384);
+        scene.models = {gltfModel(root / "models" / c.model)};
+        scene.camera.position = {0.0f, -0.08f, c.cameraZ};
+        scene.camera.target = {0.0f, -0.08f, 0.0f};
+        scene.camera.fovDeg = 10.0f;
+        scene.environment.kind = pbr::EnvironmentKind::Panorama;
+        scene.environment.file = root / "environments" / "rooitou_park_1k.hdr";  // grass and sky: a horizon
+        scene.render.ibl = pbr::IblMode::SplitSum;
+        const pbr::Image linear = render(scene);
+        const pbr::Image display = pbr::toDisplay(linear, 0.0f, pbr::ToneMapper::Neutral);
+        const double ours = groupColourDifference(display, groupsOf(coveredCells(linear)));
+        const double correct = screenshotScore(root / "references" / c.correct);
+        std::printf("[screenshots] %s: pbrender %.4f, %s %.4f", c.model, ours, c.correct, correct);
+        ASSERT_GE(correct, 0.0) << "no cells found in " << c.correct;
+        for (const char* failure : c.failures) {
+            const double wrong = screenshotScore(root / "references" / failure);
+            std::printf(", %s %.4f", failure, wrong);
+            ASSERT_GT(wrong, correct) << "the metric must tell " << failure << " from " << c.correct;
+            EXPECT_LT(std::abs(ours - correct), std::abs(ours - wrong))
+                << c.model << ": closer to " << failure << " than to " << c.correct;
+        }
+        std::printf("\n");
+    }
+}
 
 }  // namespace
