@@ -3,6 +3,7 @@
 #include "shared/gpu_types.h"
 #include "shared/brdf.h"
 #include "shared/ibl.glsl"
+#include "shared/shading_terms.glsl"
 
 layout(location = 0) in vec3 inWorldPos;
 layout(location = 1) in vec3 inNormal;
@@ -39,7 +40,9 @@ struct Surface {
     float occlusion;
     vec3 emissive;
     vec3 n;        // shading normal (world)
+    vec3 ng;       // geometric (interpolated, face-oriented) normal
     vec3 tangent;  // world tangent (for the debug view)
+    float normalLength;  // length of the mip-filtered normal-map texel (1 without a normal map)
 };
 
 Surface readSurface() {
@@ -74,8 +77,11 @@ Surface readSurface() {
         s.tangent = -s.tangent;
         b = -b;
     }
+    s.ng = n;
+    s.normalLength = 1.0;
     if (hasTexture(kTexNormal) && material.texCoordB.z != 0 && length(t) > 0.0) {
         vec3 tn = sampleSlot(kTexNormal, material.texCoordA.z).xyz * 2.0 - 1.0;
+        s.normalLength = length(tn);
         tn.xy *= material.params.z;
         n = normalize(mat3(s.tangent, b, n) * tn);
     }
@@ -128,7 +134,18 @@ void main() {
     vec3 n = s.n;
     float NoV = max(dot(n, v), kMinDot);
     vec3 f0 = baseF0(s.baseColor, s.metallic);
-    float alphaR = s.roughness * s.roughness;
+    int features = frame.features.x;
+    float roughness = s.roughness;  // after specular anti-aliasing (the material's is s.roughness)
+    if ((features & kFeatureSpecularAntiAliasing) != 0) {
+        float alpha2 = roughness * roughness * roughness * roughness;
+        alpha2 = toksvigAlpha2(geometricAaAlpha2(s.ng, alpha2), s.normalLength);
+        roughness = sqrt(sqrt(alpha2));
+    }
+    float alphaR = roughness * roughness;
+    bool multipleScattering = (features & kFeatureMultipleScattering) != 0;
+    vec3 compensation = vec3(1.0);  // of the lights' and split-sum's specular (the BRDF table's Ess)
+    if (multipleScattering && frame.features.y != 0) compensation = energyCompensation(brdfLut, f0, NoV, roughness);
+    vec3 iblCompensation = compensation;
 
     vec3 directDiffuse = vec3(0.0), directSpecular = vec3(0.0);
     vec3 firstF = vec3(0.0);
@@ -142,26 +159,34 @@ void main() {
         float NoH = max(dot(n, h), 0.0), VoH = max(dot(v, h), 0.0);
         vec3 F = F_SchlickSG(f0, VoH);
         float D = D_GGX(NoH, alphaR);
-        float G = G_Smith(NoL, NoV, kPunctual(s.roughness));
+        float G = G_Smith(NoL, NoV, kPunctual(roughness));
         if (i == 0) { firstF = F; firstD = D; firstG = G; }
         directDiffuse += diffuseBrdfCoupled(s.baseColor, f0, s.metallic, NoL, NoV) * radiance * NoL;
         directSpecular += specularBrdf(F, D, G, NoL, NoV) * radiance * NoL;
     }
+    directSpecular *= compensation;
 
     vec3 iblDiffuse = vec3(0.0), iblSpecular = vec3(0.0);
+    float specularVisibility = s.occlusion;  // the thesis: occlusion scales specular like diffuse
+    if ((features & kFeatureSpecularOcclusion) != 0) specularVisibility = specularOcclusion(NoV, s.occlusion, alphaR);
+    if ((features & kFeatureHorizonOcclusion) != 0) specularVisibility *= horizonOcclusion(reflect(-v, n), s.ng);
     if (frame.modes.x != kIblOff) {
         if (frame.modes.x == kIblSplitSum)
-            iblSpecular = splitSumSpecular(prefilteredMap, brdfLut, n, v, f0, s.roughness, frame.shading.w, frame.env);
-        else
-            iblSpecular = importanceSampledSpecular(environmentMap, n, v, f0, s.roughness,
-                                                    uint(frame.shading.y), frame.shading.z, frame.env.w, frame.env);
+            iblSpecular = splitSumSpecular(prefilteredMap, brdfLut, n, v, f0, roughness, frame.shading.w, frame.env);
+        else {
+            float lobeAlbedo;
+            iblSpecular = importanceSampledSpecular(environmentMap, n, v, f0, roughness, uint(frame.shading.y),
+                                                    frame.shading.z, frame.env.w, frame.env, lobeAlbedo);
+            if (multipleScattering) iblCompensation = energyCompensation(f0, lobeAlbedo);
+        }
+        iblSpecular *= iblCompensation;
         if (frame.modes.w != 0) {
             vec3 kD = (vec3(1.0) - F_SchlickSG(f0, NoV)) * (1.0 - s.metallic);
             // SH coefficients are in the environment's frame: rotate n the way the specular lookups do.
             iblDiffuse = kD * s.baseColor * shIrradiance(frame.sh, environmentDirection(n, frame.env)) * frame.env.x;
         }
         iblDiffuse *= s.occlusion;
-        iblSpecular *= s.occlusion;
+        iblSpecular *= specularVisibility;
     }
     vec3 ambient = frame.shading.x * s.baseColor * s.occlusion;
     vec3 direct = directDiffuse + directSpecular;
@@ -175,6 +200,9 @@ void main() {
         case kViewUv0: color = vec3(fract(inUv0), 0.0); break;
         case kViewMetallic: color = vec3(s.metallic); break;
         case kViewRoughness: color = vec3(s.roughness); break;
+        case kViewAaRoughness: color = vec3(roughness); break;
+        case kViewSpecularOcclusion: color = vec3(specularVisibility); break;
+        case kViewEnergyCompensation: color = iblCompensation - 1.0; break;
         case kViewOcclusion: color = vec3(s.occlusion); break;
         case kViewEmissive: color = s.emissive; break;
         case kViewFresnel: color = firstF; break;

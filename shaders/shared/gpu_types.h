@@ -45,6 +45,7 @@ struct FrameUniforms {
     vec4 env;           // x intensity, y cos(rotation), z sin(rotation), w environment mip count
     vec4 shading;       // x ambient, y IBL samples, z environment face size, w prefiltered mip count
     ivec4 modes;        // x IBL mode, y debug view, z light count, w IBL diffuse on
+    ivec4 features;     // x kFeature* bits, y has BRDF table (kBindingBrdfLut holds A, B), zw unused
     vec4 background;    // linear RGBA for a colour background
     vec4 depthRange;    // x near, y far (depth view)
     vec4 sh[9];         // irradiance SH, pre-convolved: E(n)/π = Σ sh[i] Y_i(n)

@@ -9,12 +9,16 @@
 #include "shared/ggx_sampling.h"
 #include "shared/sh9.h"
 
+// `lobeAlbedo` returns the same samples' estimate of Ess = A + B (the lobe with F = 1), which the
+// multiple-scattering compensation divides by: a white metal in a white furnace then reflects
+// exactly 1 instead of 1 ± this sample set's noise amplified by 1/Ess.
 vec3 importanceSampledSpecular(samplerCube cube, vec3 n, vec3 v, vec3 f0, float roughness,
-                               uint sampleCount, float faceSize, float mipCount, vec4 env) {
+                               uint sampleCount, float faceSize, float mipCount, vec4 env, out float lobeAlbedo) {
     float alpha = max(roughness * roughness, 1e-4);
     float NoV = max(dot(n, v), kMinDot);
     mat3 basis = basisAround(n);
     vec3 sum = vec3(0.0);
+    float gvisSum = 0.0;
     for (uint i = 0u; i < sampleCount; ++i) {
         GgxSample s = ggxSample(i, sampleCount, alpha, basis, v);
         if (s.NoL <= 0.0 || s.VoH <= 0.0) continue;
@@ -23,7 +27,9 @@ vec3 importanceSampledSpecular(samplerCube cube, vec3 n, vec3 v, vec3 f0, float 
         float G = G_Smith(s.NoL, NoV, kIbl(alpha));
         float Gvis = G * s.VoH / (s.NoH * NoV);
         sum += radiance * F_SchlickSG(f0, s.VoH) * Gvis;
+        gvisSum += Gvis;
     }
+    lobeAlbedo = gvisSum / float(sampleCount);
     return sum / float(sampleCount);
 }
 

@@ -25,6 +25,16 @@ PBR_CONST int kViewDirect = 14;
 PBR_CONST int kViewIbl = 15;
 PBR_CONST int kViewAmbient = 16;
 PBR_CONST int kViewDepth = 17;
+PBR_CONST int kViewSpecularOcclusion = 18;  // specular occlusion × horizon occlusion
+PBR_CONST int kViewEnergyCompensation = 19;  // multiple-scattering factor − 1, per channel
+PBR_CONST int kViewAaRoughness = 20;         // roughness after specular anti-aliasing
+
+// Shading features (FrameUniforms.features.x bits): each term beyond the thesis's pipeline can be
+// switched off, so the thesis stays reproducible exactly (docs/shading.md).
+PBR_CONST int kFeatureMultipleScattering = 1;
+PBR_CONST int kFeatureSpecularAntiAliasing = 2;
+PBR_CONST int kFeatureSpecularOcclusion = 4;
+PBR_CONST int kFeatureHorizonOcclusion = 8;
 
 // IBL modes (pbr::IblMode).
 PBR_CONST int kIblImportance = 0;

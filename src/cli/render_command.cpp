@@ -25,12 +25,18 @@ Command registerRenderCommand(CLI::App& parent) {
     sub->add_option("--search-path", args->searchPaths, "Extra folder to resolve relative scene paths in, repeatable");
     sub->add_option("--width", args->width, "Image width in pixels (render.width)");
     sub->add_option("--height", args->height, "Image height in pixels (render.height)");
+    sub->add_option("--quality", args->quality,
+                    "Quality preset: draft (fast previews), default, final (stills to match a path tracer: "
+                    "3x3 supersampling, 64 IBL samples), thesis (the founding thesis's pipeline exactly); "
+                    "keys set beside it win (render.quality, docs/shading.md)");
+    sub->add_option("--supersample", args->supersample,
+                    "Samples per pixel per axis, 1-4, filtered down with render.filter (render.supersample)");
     sub->add_option("--msaa", args->msaa, "MSAA samples 1/2/4/8 as the device allows (render.msaa, default 4)");
     sub->add_option("--samples", args->samples, "IBL importance samples per pixel (render.samples, default 16)");
     sub->add_option("--exposure", args->exposure, "Exposure in EV for PNG output (render.exposure, default 0)");
     sub->add_option("--tonemap", args->tonemap, "PNG tone mapper: none, reinhard, aces, neutral (default neutral)");
     sub->add_option("--ibl", args->ibl, "Image-based lighting: importance, split-sum, off (render.ibl)");
-    sub->add_option("--view", args->view, "Debug view: final, basecolor, normal, ..., depth (render.view)");
+    sub->add_option("--view", args->view, "Debug view: final, basecolor, normal, ..., depth, aa-roughness, specular-occlusion, energy-compensation (render.view; docs/shading.md)");
     sub->add_option("--device", args->device, "Vulkan device: INDEX or NAME-SUBSTRING (see 'pbrender info')");
     sub->add_flag("--validate", args->validate, "Enable Vulkan validation; any validation message fails the render");
     sub->add_flag("--float", args->fullFloat, "Write EXR as 32-bit float instead of half");

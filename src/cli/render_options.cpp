@@ -21,6 +21,8 @@ std::vector<std::string> allSets(const RenderArgs& a) {
     if (!a.tonemap.empty()) addShortcut(sets, "tonemap", nlohmann::json(a.tonemap).dump());
     if (!a.ibl.empty()) addShortcut(sets, "ibl", nlohmann::json(a.ibl).dump());
     if (!a.view.empty()) addShortcut(sets, "view", nlohmann::json(a.view).dump());
+    if (!a.quality.empty()) addShortcut(sets, "quality", nlohmann::json(a.quality).dump());
+    if (a.supersample) addShortcut(sets, "supersample", std::to_string(*a.supersample));
     return sets;
 }
 

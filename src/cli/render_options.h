@@ -25,7 +25,8 @@ struct RenderArgs {
     // Shortcuts for --set render.KEY=VALUE (so they are validated like the scene file).
     std::optional<int> width, height, msaa, samples;
     std::optional<float> exposure;
-    std::string tonemap, ibl, view;
+    std::string tonemap, ibl, view, quality;
+    std::optional<int> supersample;
     // Batch (docs/batch.md).
     std::string frames;        // --frames A-B[:STEP]
     std::optional<int> frame;  // --frame N

@@ -23,7 +23,9 @@ double RenderStats::totalMs() const {
 
 std::string RenderStats::summaryLine() const {
     std::string line = std::to_string(width) + "x" + std::to_string(height) + " " +
-                       std::to_string(msaa) + "xMSAA, " + std::to_string(triangles) + " triangles, " +
+                       std::to_string(msaa) + "xMSAA, " +
+                       (supersample > 1 ? std::to_string(supersample) + "x" + std::to_string(supersample) + " supersampled, " : "") +
+                       std::to_string(triangles) + " triangles, " +
                        std::to_string(drawCalls) + " draws:";
     char buf[64];
     for (const auto& [name, ms] : stageMs) {

@@ -11,6 +11,7 @@ namespace pbr {
 struct RenderStats {
     std::vector<std::pair<std::string, double>> stageMs;  // in pipeline order
     int width = 0, height = 0, msaa = 1;
+    int supersample = 1;  // samples per pixel per axis before the pixel filter
     size_t triangles = 0;
     size_t drawCalls = 0;
     size_t textures = 0;

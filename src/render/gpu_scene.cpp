@@ -5,6 +5,7 @@
 #include <map>
 #include <set>
 
+#include "assets/normal_map_texels.h"
 #include "core/mip_levels.h"
 #include "shared/gpu_types.h"
 
@@ -39,15 +40,17 @@ vk::raii::Sampler createSampler(const gpu::Context& ctx, const Sampler& s) {
          .maxLod = s.mipmaps ? VK_LOD_CLAMP_NONE : 0.0f});
 }
 
-gpu::Image uploadTexture(gpu::Context& ctx, const ImageData& data, bool srgb) {
+gpu::Image uploadTexture(gpu::Context& ctx, const ImageData& data, TexelEncoding encoding) {
     const uint32_t w = uint32_t(data.width), h = uint32_t(data.height);
     gpu::Image image = gpu::createImage(
-        ctx, {.format = srgb ? vk::Format::eR8G8B8A8Srgb : vk::Format::eR8G8B8A8Unorm,
+        ctx, {.format = encoding == TexelEncoding::Srgb ? vk::Format::eR8G8B8A8Srgb : vk::Format::eR8G8B8A8Unorm,
               .extent = {w, h},
               .mipLevels = uint32_t(fullMipCount(int(w), int(h))),
               .usage = vk::ImageUsageFlagBits::eSampled | vk::ImageUsageFlagBits::eTransferDst |
                        vk::ImageUsageFlagBits::eTransferSrc});
-    gpu::uploadWithMips(ctx, image, bytesOf(data.rgba));
+    // Mips of a normal map average unit vectors, so their shortening measures the normals' spread.
+    if (encoding == TexelEncoding::UnitVector) gpu::uploadWithMips(ctx, image, bytesOf(renormalizedNormalTexels(data.rgba)));
+    else gpu::uploadWithMips(ctx, image, bytesOf(data.rgba));
     return image;
 }
 
@@ -168,18 +171,20 @@ GpuScene uploadScene(gpu::Context& ctx, const Pipelines& pipelines, const Defaul
     gpuScene.materialUniforms =
         gpu::createHostBuffer(ctx, gpuScene.materialStride * setCount, vk::BufferUsageFlagBits::eUniformBuffer);
 
-    // Textures per (image, sRGB) and samplers per glTF sampler, in the model's shared GpuModel.
-    std::map<const GpuModel*, std::set<std::pair<int, bool>>> used;
-    auto textureFor = [&](size_t mi, const TextureSlot& slot, bool srgb) -> std::pair<vk::ImageView, vk::Sampler> {
+    // Textures per (image, encoding) and samplers per glTF sampler, in the model's shared GpuModel.
+    std::map<const GpuModel*, std::set<std::pair<int, TexelEncoding>>> used;
+    auto textureFor = [&](size_t mi, const TextureSlot& slot,
+                          TexelEncoding encoding) -> std::pair<vk::ImageView, vk::Sampler> {
         if (!slot.present()) return {*defaults.white.view, *defaults.sampler};
         const Model& model = scene.models[mi].model;
         GpuModel& gm = *gpuScene.models[mi];
-        auto it = gm.textures.find({slot.image, srgb});
+        auto it = gm.textures.find({slot.image, encoding});
         if (it == gm.textures.end()) {
-            it = gm.textures.emplace(std::pair{slot.image, srgb}, uploadTexture(ctx, model.images[size_t(slot.image)], srgb)).first;
+            it = gm.textures.emplace(std::pair{slot.image, encoding}, uploadTexture(ctx, model.images[size_t(slot.image)], encoding))
+                     .first;
             ++gpuScene.textureUploads;
         }
-        used[&gm].insert({slot.image, srgb});
+        used[&gm].insert({slot.image, encoding});
         vk::Sampler sampler = *defaults.sampler;
         if (slot.sampler >= 0) {
             auto sit = gm.samplers.find(slot.sampler);
@@ -198,10 +203,11 @@ GpuScene uploadScene(gpu::Context& ctx, const Pipelines& pipelines, const Defaul
         const Material& material = materialOf(scene.models[key.model].model, key.material);
         const TextureSlot* slots[] = {&material.baseColor, &material.metallicRoughness, &material.normal,
                                       &material.occlusion, &material.emissive};
-        const bool srgb[] = {true, false, false, false, true};
+        using enum TexelEncoding;
+        const TexelEncoding encodings[] = {Srgb, Linear, UnitVector, Linear, Srgb};
         std::array<vk::DescriptorImageInfo, Bindings::kTextureSlots> images;
         for (int s = 0; s < 5; ++s) {
-            auto [view, sampler] = textureFor(key.model, *slots[s], srgb[s]);
+            auto [view, sampler] = textureFor(key.model, *slots[s], encodings[s]);
             images[size_t(s)] = {.sampler = sampler, .imageView = view, .imageLayout = vk::ImageLayout::eShaderReadOnlyOptimal};
         }
         const vk::DescriptorBufferInfo bufferInfo{.buffer = *gpuScene.materialUniforms.buffer,

@@ -19,6 +19,10 @@
 
 namespace pbr {
 
+// How a texture's 8-bit texels are decoded: colour (sRGB), data, or unit vectors (normal maps,
+// renormalised before their mips are built).
+enum class TexelEncoding { Srgb, Linear, UnitVector };
+
 struct Draw {
     vk::Buffer vertices;
     vk::Buffer indices;
@@ -33,7 +37,7 @@ struct Draw {
 
 struct GpuModel {
     std::vector<std::vector<std::pair<gpu::Buffer, gpu::Buffer>>> meshes;  // [mesh][primitive]: vertices, indices
-    std::map<std::pair<int, bool>, gpu::Image> textures;                  // (image, sRGB)
+    std::map<std::pair<int, TexelEncoding>, gpu::Image> textures;  // (image, how its texels are decoded)
     std::map<int, vk::raii::Sampler> samplers;                             // by glTF sampler index
     size_t textureUploads = 0;
 };

@@ -7,19 +7,21 @@
 #include <optional>
 
 #include "core/error.h"
+#include "image/filtered_downsample.h"
 #include "environment/ibl_cache.h"
 #include "render/environment_gpu.h"
 #include "render/forward_pass.h"
 #include "render/frame_targets.h"
 #include "render/gpu_scene.h"
 #include "render/pipelines.h"
+#include "render/supersample.h"
 #include "scene/camera.h"
 #include "scene/frame_lights.h"
 #include "shared/gpu_types.h"
 
 namespace pbr {
 
-static_assert(sizeof(shader::FrameUniforms) == 2 * 64 + 6 * 16 + 9 * 16, "std140 layout of FrameUniforms");
+static_assert(sizeof(shader::FrameUniforms) == 2 * 64 + 7 * 16 + 9 * 16, "std140 layout of FrameUniforms");
 static_assert(sizeof(shader::GpuLight) == 64, "std430 layout of GpuLight");
 
 struct Renderer::Impl {
@@ -59,6 +61,7 @@ struct Renderer::Impl {
     // What frameSets point at.
     std::tuple<const GpuEnvironment*, const Pipelines*, const gpu::Image*, vk::Buffer> frameSetFor{};
     std::array<gpu::Buffer, kSlots> readback;
+    std::array<std::vector<float>, kSlots> supersampled;  // filtered frames of supersampled renders
     // The uploaded scene (for LoadedScene::contentId == uploadedId) and the device models it uses.
     std::optional<GpuScene> uploaded;
     uint64_t uploadedId = 0;
@@ -77,9 +80,21 @@ struct Renderer::Impl {
     // Everything of one frame; `copies` (if given) receives each view's image.
     Pixels renderFrame(const LoadedScene& loaded, std::span<const DebugView> views, int slot, RenderStats& stats,
                        std::vector<Image>* copies);
+    void useTargets(vk::Extent2D extent, vk::SampleCountFlagBits samples);
+    // One view at one sample per pixel, into readback slot `slot`; returns its pixels.
+    const float* renderWhole(const LoadedScene& loaded, const Pipelines& pipes, const CameraMatrices& cam,
+                             int lightCount, DebugView view, std::span<const Draw> draws, int slot, RenderStats& stats);
+    // One view at render.supersample² samples per pixel, tile by tile (render/supersample.h), into
+    // supersampled[slot]; returns its pixels.
+    const float* renderSupersampled(const LoadedScene& loaded, const Pipelines& pipes, const CameraMatrices& cam,
+                                    int lightCount, DebugView view, std::span<const Draw> draws, int slot,
+                                    RenderStats& stats);
 };
 
 namespace {
+
+// The split-sum (A, B) table is read by split-sum IBL and by the multiple-scattering compensation.
+bool needsBrdfTable(const RenderSettings& r) { return r.ibl == IblMode::SplitSum || r.multipleScattering; }
 
 shader::FrameUniforms frameUniforms(const LoadedScene& loaded, const CameraMatrices& cam,
                                     const GpuEnvironment& env, int lightCount) {
@@ -94,6 +109,11 @@ shader::FrameUniforms frameUniforms(const LoadedScene& loaded, const CameraMatri
     u.shading = {effectiveAmbient(r), float(r.iblSamples), float(env.faceSize),
                  env.prefiltered ? float(env.prefiltered->mipLevels) : 1.0f};
     u.modes = {int(r.ibl), int(r.view), lightCount, r.iblDiffuse ? 1 : 0};
+    u.features = {(r.multipleScattering ? shader::kFeatureMultipleScattering : 0) |
+                      (r.specularAntiAliasing ? shader::kFeatureSpecularAntiAliasing : 0) |
+                      (r.specularOcclusion ? shader::kFeatureSpecularOcclusion : 0) |
+                      (r.horizonOcclusion ? shader::kFeatureHorizonOcclusion : 0),
+                  needsBrdfTable(r) ? 1 : 0, 0, 0};
     u.background = r.backgroundColor;
     u.depthRange = {cam.nearPlane, cam.farPlane, 0.0f, 0.0f};
     for (int i = 0; i < 9; ++i) u.sh[i] = env.sh[i];
@@ -138,7 +158,7 @@ void Renderer::Impl::prepareEnvironment(const LoadedScene& loaded, RenderStats& 
     } else {
         stats.iblCache = "reused";
     }
-    if (request.splitSum) lut();  // built once per process
+    if (needsBrdfTable(r)) lut();  // built once per process
 }
 
 const GpuScene& Renderer::Impl::prepareScene(const LoadedScene& loaded, const Pipelines& pipes, RenderStats& stats) {
@@ -233,7 +253,7 @@ void Renderer::Impl::renderView(const LoadedScene& loaded, const Pipelines& pipe
                                 const shader::FrameUniforms& uniforms, DebugView view, std::span<const Draw> draws,
                                 int slot, RenderStats& stats) {
     const RenderSettings& r = loaded.scene.render;
-    const gpu::Image& lutImage = r.ibl == IblMode::SplitSum ? lut() : defaults.white;
+    const gpu::Image& lutImage = needsBrdfTable(r) ? lut() : defaults.white;
     const vk::DescriptorSet set = frameSet(pipes, lutImage);
     const gpu::Buffer& target = readbackFor(slot, targets->extent);
     StageTimer renderTimer(stats, "render");
@@ -264,38 +284,87 @@ Renderer::Pixels Renderer::Impl::renderFrame(const LoadedScene& loaded, std::spa
                                              RenderStats& stats, std::vector<Image>* copies) {
     const RenderSettings& r = loaded.scene.render;
     const auto samples = vk::SampleCountFlagBits(r.msaa);
-    const vk::Extent2D extent{uint32_t(r.width), uint32_t(r.height)};
     prepareEnvironment(loaded, stats);
     StageTimer pipelineTimer(stats, "pipelines");
     const Pipelines& pipes = pipelinesFor(samples);
     pipelineTimer.stop();
     const GpuScene& gpuScene = prepareScene(loaded, pipes, stats);
-    if (!targets || targets->extent != extent || targets->samples != samples) {
-        targets.reset();
-        targets.emplace(ctx, extent, samples);
-    }
     const CameraMatrices cam = computeCamera(loaded, float(r.width) / float(r.height));
-    const shader::FrameUniforms uniforms = pbr::frameUniforms(loaded, cam, *environment, uploadLights(loaded));
+    const int lightCount = uploadLights(loaded);
     const std::vector<Draw> draws = sortedDraws(gpuScene, cam);
 
+    const float* pixels = nullptr;
     for (DebugView view : views) {
-        renderView(loaded, pipes, uniforms, view, draws, slot, stats);
+        pixels = r.supersample > 1 ? renderSupersampled(loaded, pipes, cam, lightCount, view, draws, slot, stats)
+                                   : renderWhole(loaded, pipes, cam, lightCount, view, draws, slot, stats);
         if (!copies) continue;
         StageTimer readbackTimer(stats, "readback");
         Image image(r.width, r.height, 4);
-        std::memcpy(image.pixels.data(), readback[size_t(slot)].mapped, image.pixels.size() * sizeof(float));
+        std::memcpy(image.pixels.data(), pixels, image.pixels.size() * sizeof(float));
         copies->push_back(std::move(image));
     }
 
     stats.width = r.width;
     stats.height = r.height;
     stats.msaa = r.msaa;
+    stats.supersample = r.supersample;
     stats.triangles = gpuScene.triangles;
     stats.drawCalls = draws.size() + (r.background == BackgroundKind::Environment ? 1 : 0);
     stats.textures = gpuScene.textures;
     stats.deviceBytes = sceneDeviceBytes(loaded);
     stats.device = ctx.info().name;
-    return {static_cast<const float*>(readback[size_t(slot)].mapped), r.width, r.height};
+    return {pixels, r.width, r.height};
+}
+
+void Renderer::Impl::useTargets(vk::Extent2D extent, vk::SampleCountFlagBits samples) {
+    if (targets && targets->extent == extent && targets->samples == samples) return;
+    targets.reset();
+    targets.emplace(ctx, extent, samples);
+}
+
+const float* Renderer::Impl::renderWhole(const LoadedScene& loaded, const Pipelines& pipes, const CameraMatrices& cam,
+                                         int lightCount, DebugView view, std::span<const Draw> draws, int slot,
+                                         RenderStats& stats) {
+    const RenderSettings& r = loaded.scene.render;
+    useTargets({uint32_t(r.width), uint32_t(r.height)}, vk::SampleCountFlagBits(r.msaa));
+    renderView(loaded, pipes, pbr::frameUniforms(loaded, cam, *environment, lightCount), view, draws, slot, stats);
+    return static_cast<const float*>(readback[size_t(slot)].mapped);
+}
+
+const float* Renderer::Impl::renderSupersampled(const LoadedScene& loaded, const Pipelines& pipes,
+                                                const CameraMatrices& cam, int lightCount, DebugView view,
+                                                std::span<const Draw> draws, int slot, RenderStats& stats) {
+    const RenderSettings& r = loaded.scene.render;
+    const int s = r.supersample, margin = kSupersampleMargin;
+    // Every tile renders at the size of a full one (edge tiles see past the frame and are cropped),
+    // so the targets are created once.
+    const int tileWidth = std::min(kSupersampleTileSize, r.width) + 2 * margin;
+    const int tileHeight = std::min(kSupersampleTileSize, r.height) + 2 * margin;
+    useTargets({uint32_t(tileWidth * s), uint32_t(tileHeight * s)}, vk::SampleCountFlagBits(r.msaa));
+    std::vector<float>& frame = supersampled[size_t(slot)];
+    frame.resize(size_t(r.width) * r.height * 4);
+    std::vector<float> filtered(size_t(tileWidth) * tileHeight * 4);
+    const PixelFilterShape filter = pixelFilterShape(r.filter);
+    // Mitchell's negative lobes can undershoot at hard edges; radiance stays ≥ 0.
+    const bool clampNegative = view == DebugView::Final && r.filter == PixelFilter::Mitchell;
+    for (const SupersampleTile& tile : supersampleTiles(r.width, r.height)) {
+        CameraMatrices tileCam = cam;
+        tileCam.projection = cropProjection(cam.projection, tile.x - margin, tile.y - margin, tileWidth, tileHeight,
+                                            r.width, r.height);
+        renderView(loaded, pipes, pbr::frameUniforms(loaded, tileCam, *environment, lightCount), view, draws, slot,
+                   stats);
+        StageTimer filterTimer(stats, "filter");
+        filteredDownsample(static_cast<const float*>(readback[size_t(slot)].mapped), tileWidth * s, tileHeight * s, s,
+                           filter.name, filter.width, filtered.data());
+        for (int y = 0; y < tile.height; ++y) {
+            const float* from = filtered.data() + (size_t(y + margin) * tileWidth + margin) * 4;
+            float* to = frame.data() + (size_t(tile.y + y) * r.width + tile.x) * 4;
+            std::copy(from, from + size_t(tile.width) * 4, to);
+            if (clampNegative)
+                for (float* p = to; p != to + size_t(tile.width) * 4; ++p) *p = std::max(*p, 0.0f);
+        }
+    }
+    return frame.data();
 }
 
 std::vector<Image> Renderer::renderViews(const LoadedScene& loaded, std::span<const DebugView> views,

@@ -16,6 +16,28 @@ float effectiveAmbient(const RenderSettings& render) {
     return iblDiffuse ? 0.0f : kThesisAmbient;
 }
 
+void applyQualityPreset(RenderSettings& r, Quality quality) {
+    r.quality = quality;
+    // The added terms that measured better against Cycles are on; specular anti-aliasing and
+    // specular occlusion measured worse on DamagedHelmet and stay opt-in (docs/shading.md).
+    const bool thesis = quality == Quality::Thesis;
+    r.multipleScattering = r.horizonOcclusion = r.iblDiffuse = !thesis;
+    r.specularAntiAliasing = r.specularOcclusion = false;
+    switch (quality) {
+        case Quality::Draft:
+            r.msaa = 1, r.iblSamples = 4, r.prefilterSamples = 32, r.supersample = 1;
+            break;
+        case Quality::Default:
+        case Quality::Thesis:
+            r.msaa = 4, r.iblSamples = 16, r.prefilterSamples = 64, r.supersample = 1;
+            break;
+        case Quality::Final:
+            // 16 shading samples per pixel carry the edges: MSAA adds nothing but time.
+            r.msaa = 1, r.iblSamples = 128, r.prefilterSamples = 256, r.supersample = 4;
+            break;
+    }
+}
+
 Scene defaultScene() {
     Scene scene;
     ModelDesc grid;

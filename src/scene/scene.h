@@ -125,7 +125,16 @@ enum class DebugView {
     Ibl = shader::kViewIbl,
     Ambient = shader::kViewAmbient,
     Depth = shader::kViewDepth,
+    SpecularOcclusion = shader::kViewSpecularOcclusion,
+    EnergyCompensation = shader::kViewEnergyCompensation,
+    AaRoughness = shader::kViewAaRoughness,
 };
+
+// render.quality: a bundle of defaults (docs/shading.md, Quality presets); keys given beside it win.
+enum class Quality { Draft, Default, Final, Thesis };
+
+// Reconstruction filter for render.supersample (the pixel filter of offline renderers).
+enum class PixelFilter { BlackmanHarris, Mitchell, Box };
 
 struct RenderSettings {
     int width = 512, height = 512;
@@ -142,7 +151,18 @@ struct RenderSettings {
     // Constant ambient × albedo × occlusion; unset = automatic (effectiveAmbient).
     std::optional<float> ambient;
     bool useGltfLights = true;
+    Quality quality = Quality::Default;
+    int supersample = 1;  // per axis: render supersample² samples per pixel, then filter down
+    PixelFilter filter = PixelFilter::BlackmanHarris;
+    // Terms beyond the thesis's pipeline (each switchable; Quality::Thesis turns them all off).
+    bool multipleScattering = true;     // GGX energy compensation (Fdez-Agüera 2019, as Filament)
+    bool specularAntiAliasing = false;  // roughness widened by normal variance (Tokuyoshi & Kaplanyan 2019, Toksvig 2004)
+    bool specularOcclusion = false;     // occlusion texture → specular (Lagarde & de Rousiers 2014)
+    bool horizonOcclusion = true;       // normal-mapped reflections below the geometric horizon
 };
+
+// Sets every setting a quality preset decides (docs/shading.md): draft, default, final, thesis.
+void applyQualityPreset(RenderSettings& settings, Quality quality);
 
 // The thesis's ambient constant: its stand-in for the diffuse light it did not integrate.
 constexpr float kThesisAmbient = 0.04f;

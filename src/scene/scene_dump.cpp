@@ -169,14 +169,28 @@ json animationToJson(const AnimationDesc& a) {
 json renderToJson(const RenderSettings& r) {
     json j = {{"width", r.width},
               {"height", r.height},
-              {"msaa", r.msaa},
+              {"quality", enumName(qualityNames(), r.quality)},
               {"ibl", enumName(iblModeNames(), r.ibl)},
-              {"samples", r.iblSamples},
-              {"prefilterSamples", r.prefilterSamples},
-              {"iblDiffuse", r.iblDiffuse},
               {"exposure", num(r.exposureEV)},
               {"tonemap", enumName(toneMapperTable(), r.toneMapper)},
-              {"view", enumName(debugViewNames(), r.view)}};
+              {"view", enumName(debugViewNames(), r.view)},
+              {"filter", enumName(pixelFilterNames(), r.filter)}};
+    // What the quality preset sets is written only where it was changed, so that the dump
+    // re-parses to the same settings and `--set render.quality=…` on it still takes effect.
+    RenderSettings preset;
+    applyQualityPreset(preset, r.quality);
+    const auto unlessPreset = [&j](const char* key, auto value, auto presetValue) {
+        if (value != presetValue) j[key] = value;
+    };
+    unlessPreset("msaa", r.msaa, preset.msaa);
+    unlessPreset("samples", r.iblSamples, preset.iblSamples);
+    unlessPreset("prefilterSamples", r.prefilterSamples, preset.prefilterSamples);
+    unlessPreset("supersample", r.supersample, preset.supersample);
+    unlessPreset("iblDiffuse", r.iblDiffuse, preset.iblDiffuse);
+    unlessPreset("multipleScattering", r.multipleScattering, preset.multipleScattering);
+    unlessPreset("specularAntiAliasing", r.specularAntiAliasing, preset.specularAntiAliasing);
+    unlessPreset("specularOcclusion", r.specularOcclusion, preset.specularOcclusion);
+    unlessPreset("horizonOcclusion", r.horizonOcclusion, preset.horizonOcclusion);
     switch (r.background) {
         case BackgroundKind::Environment: j["background"] = "environment"; break;
         case BackgroundKind::Transparent: j["background"] = "transparent"; break;

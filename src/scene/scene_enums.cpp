@@ -48,7 +48,25 @@ const EnumTable<DebugView>& debugViewNames() {
         {DebugView::Distribution, "distribution"}, {DebugView::Geometry, "geometry"},
         {DebugView::Diffuse, "diffuse"},     {DebugView::Specular, "specular"},
         {DebugView::Direct, "direct"},       {DebugView::Ibl, "ibl"},
-        {DebugView::Ambient, "ambient"},     {DebugView::Depth, "depth"}};
+        {DebugView::Ambient, "ambient"},     {DebugView::Depth, "depth"},
+        {DebugView::SpecularOcclusion, "specular-occlusion"},
+        {DebugView::EnergyCompensation, "energy-compensation"},
+        {DebugView::AaRoughness, "aa-roughness"}};
+    return t;
+}
+
+const EnumTable<Quality>& qualityNames() {
+    static const EnumTable<Quality> t = {{Quality::Draft, "draft"},
+                                         {Quality::Default, "default"},
+                                         {Quality::Final, "final"},
+                                         {Quality::Thesis, "thesis"}};
+    return t;
+}
+
+const EnumTable<PixelFilter>& pixelFilterNames() {
+    static const EnumTable<PixelFilter> t = {{PixelFilter::BlackmanHarris, "blackman-harris"},
+                                             {PixelFilter::Mitchell, "mitchell"},
+                                             {PixelFilter::Box, "box"}};
     return t;
 }
 

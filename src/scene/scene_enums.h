@@ -18,6 +18,8 @@ const EnumTable<LightType>& lightTypeNames();
 const EnumTable<EnvironmentKind>& environmentKindNames();
 const EnumTable<IblMode>& iblModeNames();
 const EnumTable<DebugView>& debugViewNames();
+const EnumTable<Quality>& qualityNames();
+const EnumTable<PixelFilter>& pixelFilterNames();
 const EnumTable<ToneMapper>& toneMapperTable();
 const EnumTable<AlphaMode>& alphaModeNames();
 const EnumTable<TrackInterpolation>& trackInterpolationNames();

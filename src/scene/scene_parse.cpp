@@ -17,9 +17,11 @@ const std::vector<std::string> kTopKeys = {"version", "description", "models",  
                                            "render",  "output", "animation"};
 const std::vector<std::string> kCameraKeys = {"position", "target", "up",   "fov",
                                               "near",     "far",    "gltf", "model", "orbit"};
-const std::vector<std::string> kRenderKeys = {"width", "height",   "msaa",    "ibl",  "samples",
-                                              "iblDiffuse", "prefilterSamples", "exposure", "tonemap", "view",
-                                              "background"};
+const std::vector<std::string> kRenderKeys = {
+    "width",      "height",       "msaa",        "ibl",        "samples",           "iblDiffuse",
+    "prefilterSamples", "exposure", "tonemap",   "view",       "background",        "quality",
+    "supersample", "filter",      "multipleScattering", "specularAntiAliasing", "specularOcclusion",
+    "horizonOcclusion"};
 
 void parseGltfCamera(ObjectReader& r, CameraDesc& c, const std::vector<ModelDesc>& models) {
     Diagnostics& d = r.diag;
@@ -114,6 +116,10 @@ void parseRender(ParseContext& ctx, const json& v, const std::string& ptr, Rende
     Diagnostics& d = ctx.diag;
     ObjectReader r(d, v, ptr, kRenderKeys);
     if (!r.ok) return;
+    // The preset first: it only supplies defaults, every key given beside it wins.
+    Quality quality = s.quality;
+    r.enumeration("quality", quality, qualityNames(), "quality");
+    if (r.get("quality")) applyQualityPreset(s, quality);
     r.integer("width", s.width, 1, 16384);
     r.integer("height", s.height, 1, 16384);
     if (const json* m = r.get("msaa")) {
@@ -126,6 +132,12 @@ void parseRender(ParseContext& ctx, const json& v, const std::string& ptr, Rende
     r.integer("samples", s.iblSamples, 1, 65536);
     r.integer("prefilterSamples", s.prefilterSamples, 1, 65536);
     r.boolean("iblDiffuse", s.iblDiffuse);
+    r.integer("supersample", s.supersample, 1, 4);
+    r.enumeration("filter", s.filter, pixelFilterNames(), "pixel filter");
+    r.boolean("multipleScattering", s.multipleScattering);
+    r.boolean("specularAntiAliasing", s.specularAntiAliasing);
+    r.boolean("specularOcclusion", s.specularOcclusion);
+    r.boolean("horizonOcclusion", s.horizonOcclusion);
     r.number("exposure", s.exposureEV, Range{-64.0, 64.0});
     r.enumeration("tonemap", s.toneMapper, toneMapperTable(), "tone mapper");
     r.enumeration("view", s.view, debugViewNames(), "view");

@@ -101,6 +101,14 @@ inline SpecularAlbedo specularAlbedo(double NoV, double roughness, int steps = 2
     return out;
 }
 
+// Kulla-Conty / Fdez-Agüera multiple-scattering compensation of the specular lobe: 1 + F0(1/Ess − 1)
+// with Ess = A + B integrated here (the shader reads its BRDF table).
+inline glm::dvec3 energyCompensation(glm::dvec3 baseColor, double metallic, double NoV, double roughness) {
+    const glm::dvec3 f0 = glm::mix(glm::dvec3(0.04), baseColor, metallic);
+    const SpecularAlbedo ab = specularAlbedo(NoV, roughness, 128);
+    return glm::dvec3(1.0) + f0 * (1.0 / (ab.a + ab.b) - 1.0);
+}
+
 // Split-sum prefiltering of a LINEAR environment L(d) = c + b·d (Karis: n = v = r, samples of the
 // GGX lobe weighted by n·l): by symmetry about n the result is c + s(α)·(b·n), with
 // s = E[(n·l)²·1(n·l > 0)] / E[(n·l)·1(n·l > 0)] over half vectors h ~ D(h)(n·h), n·l = 2(n·h)² − 1.

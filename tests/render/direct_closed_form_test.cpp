@@ -68,6 +68,7 @@ pbr::Scene planeScene(const MaterialCase& m) {
     scene.camera.up = {0.0f, 0.0f, 1.0f};
     scene.camera.fovDeg = 50.0f;
     scene.lights = {pointLight({0.0f, 3.0f, 0.8f}, 2.0f, 1.5f)};
+    scene.render.multipleScattering = true;  // the default; the expected values include it
     return scene;
 }
 
@@ -94,7 +95,8 @@ TEST_P(DirectClosedForm, PlaneUnderAPointLightMatchesTheBrdfAtEveryPixel) {
             if (NoL < 0.05 || NoV < 0.05) continue;
             const double r = glm::length(light - p), irradiance = intensity * (r0 / r) * (r0 / r);
             const glm::dvec3 f = pbr::reference::diffuseBrdf(glm::dvec3(m.baseColor), m.metallic, NoL, NoV) +
-                                 pbr::reference::specularBrdf(n, l, v, glm::dvec3(m.baseColor), m.metallic, m.roughness);
+                                 pbr::reference::specularBrdf(n, l, v, glm::dvec3(m.baseColor), m.metallic, m.roughness) *
+                                     pbr::reference::energyCompensation(glm::dvec3(m.baseColor), m.metallic, NoV, m.roughness);
             const glm::dvec3 expected = f * irradiance * NoL;
             const glm::vec4 got = pixel(image, x, y);
             minVoH = std::min(minVoH, glm::dot(v, glm::normalize(l + v)));

@@ -46,6 +46,9 @@ pbr::Scene analyticScene(float roughness, float metallic) {
     scene.render.ibl = pbr::IblMode::Off;
     scene.render.ambient = 0.0f;
     scene.render.background = pbr::BackgroundKind::Transparent;
+    // The CPU reference is the single-scattering BRDF at the material's roughness.
+    scene.render.multipleScattering = false;
+    scene.render.specularAntiAliasing = false;
     return scene;
 }
 

@@ -87,29 +87,32 @@ const AlbedoTable& albedoTable(float roughness) {
     return it->second;
 }
 
-// ρ(n·v) of a white material with this metallic (0 or 1) at table entry k.
-double albedoAt(const AlbedoTable& t, float metallic, int k) {
+// ρ(n·v) of a white material with this metallic (0 or 1) at table entry k; with multiple
+// scattering the specular lobe is scaled by 1 + F0·(1/Ess − 1), Ess = A + B (docs/shading.md).
+double albedoAt(const AlbedoTable& t, float metallic, bool ms, int k) {
     const double NoV = std::max(double(k) / double(kTable - 1), 1e-4);
     const double f0 = metallic > 0.5f ? 1.0 : 0.04;
-    const double specular = f0 * t.a[k] + t.b[k];
+    double specular = f0 * t.a[k] + t.b[k];
+    if (ms) specular *= 1.0 + f0 * (1.0 / (t.a[k] + t.b[k]) - 1.0);
     const double diffuse = metallic > 0.5f ? 0.0 : (1.0 - f0) * (1.0 - pbr::reference::fresnelWeight(NoV));
     return diffuse + specular;
 }
 
-double albedo(const AlbedoTable& t, float metallic, float NoV) {
+double albedo(const AlbedoTable& t, float metallic, bool ms, float NoV) {
     const float x = std::clamp(NoV, 0.0f, 1.0f) * float(kTable - 1);
     const int k = std::min(int(x), kTable - 2);
     const double f = x - k;
-    return (1.0 - f) * albedoAt(t, metallic, k) + f * albedoAt(t, metallic, k + 1);
+    return (1.0 - f) * albedoAt(t, metallic, ms, k) + f * albedoAt(t, metallic, ms, k + 1);
 }
 
 // min and max of ρ over [NoV − window, NoV + window].
-std::pair<double, double> albedoRangeNear(const AlbedoTable& t, float metallic, float NoV) {
+std::pair<double, double> albedoRangeNear(const AlbedoTable& t, float metallic, bool ms, float NoV) {
     const float lo = std::max(0.0f, NoV - kNoVWindow), hi = std::min(1.0f, NoV + kNoVWindow);
-    double mn = std::min(albedo(t, metallic, lo), albedo(t, metallic, hi)), mx = std::max(albedo(t, metallic, lo), albedo(t, metallic, hi));
+    double mn = std::min(albedo(t, metallic, ms, lo), albedo(t, metallic, ms, hi));
+    double mx = std::max(albedo(t, metallic, ms, lo), albedo(t, metallic, ms, hi));
     for (int k = int(std::ceil(lo * (kTable - 1))); k <= int(std::floor(hi * (kTable - 1))); ++k) {
-        mn = std::min(mn, albedoAt(t, metallic, k));
-        mx = std::max(mx, albedoAt(t, metallic, k));
+        mn = std::min(mn, albedoAt(t, metallic, ms, k));
+        mx = std::max(mx, albedoAt(t, metallic, ms, k));
     }
     return {mn, mx};
 }
@@ -119,6 +122,7 @@ struct FurnaceCase {
     float roughness;
     float metallic;
     bool panorama = false;  // a constant-1 panorama EXR instead of EnvironmentKind::Uniform
+    bool multipleScattering = false;  // render.multipleScattering (the energy compensation)
 };
 
 std::string caseName(const FurnaceCase& c) {
@@ -126,6 +130,7 @@ std::string caseName(const FurnaceCase& c) {
     name += c.panorama ? "_Panorama" : "_Uniform";
     name += c.metallic > 0.5f ? "_Metal" : "_Dielectric";
     name += "_R" + std::to_string(int(std::lround(c.roughness * 100)));
+    if (c.multipleScattering) name += "_MultipleScattering";
     return name;
 }
 
@@ -162,6 +167,10 @@ pbr::Scene furnaceScene(const FurnaceCase& c, pbr::BackgroundKind background) {
     scene.render.iblSamples = 256;
     scene.render.prefilterSamples = 64;
     scene.render.iblDiffuse = true;
+    scene.render.multipleScattering = c.multipleScattering;
+    // The sphere's curvature widens roughness under specular anti-aliasing (a deliberate change of
+    // the lobe); the albedo oracle is for the material's own roughness.
+    scene.render.specularAntiAliasing = false;
     scene.render.background = background;
     pbr::MaterialOverride& m = material0(scene);
     m.baseColorFactor = glm::vec4(1.0f);
@@ -198,7 +207,7 @@ TEST_P(IblFurnace, EveryPixelWithinItsSingleScatteringAlbedo) {
     const pbr::Image image = render(scene);
     const pbr::CameraMatrices cam = cameraOf(scene, image.width, image.height);
 
-    int covered = 0, belowBound = 0, aboveBound = 0, aboveOne = 0;
+    int covered = 0, belowBound = 0, aboveBound = 0, aboveOne = 0, belowWhiteMetal = 0;
     float maxValue = 0.0f, minMargin = INFINITY, worstNoV = 0.0f, worstValue = 0.0f;
     double worstBound = 0.0, maxRho = 0.0;
     double under = 0.0, over = 0.0, underGrazing = 0.0;  // max ρ(n·v) − value, value − ρ(n·v)
@@ -211,10 +220,14 @@ TEST_P(IblFurnace, EveryPixelWithinItsSingleScatteringAlbedo) {
             const std::optional<glm::vec3> hit = sphereHit(cam, x, y, image.width, image.height);
             float NoV = 0.0f;
             if (hit) NoV = std::max(0.0f, glm::dot(glm::normalize(*hit), glm::normalize(cam.position - *hit)));
-            const auto [rhoLo, rhoHi] = albedoRangeNear(table, c.metallic, NoV);
+            const auto [rhoLo, rhoHi] = albedoRangeNear(table, c.metallic, c.multipleScattering, NoV);
             const double bound = rhoLo - toleranceBelow(c.mode, NoV);
             const double upper = rhoHi + toleranceAbove(c.mode);
-            const double rho = albedo(table, c.metallic, NoV);
+            const double rho = albedo(table, c.metallic, c.multipleScattering, NoV);
+            // Multiple scattering returns a white metal's lost energy: ≥ 0.97 (issue 10) away
+            // from the silhouette, where the estimators' grazing errors dominate.
+            if (c.multipleScattering && c.metallic > 0.5f && NoV >= 0.15f && !(p.r >= 0.97f) && ++belowWhiteMetal <= 5)
+                ADD_FAILURE() << "white metal pixel " << x << "," << y << " = " << p.r << " < 0.97 (n·v " << NoV << ")";
             maxRho = std::max(maxRho, rho);
             (NoV >= 0.15f ? under : underGrazing) = std::max(NoV >= 0.15f ? under : underGrazing, rho - p.r);
             over = std::max(over, p.r - rho);
@@ -236,13 +249,13 @@ TEST_P(IblFurnace, EveryPixelWithinItsSingleScatteringAlbedo) {
                 }
                 if (!(value <= upper) && ++aboveBound <= 5)
                     ADD_FAILURE() << "pixel " << x << "," << y << " ch " << ch << " = " << value << " > bound "
-                                  << upper << " (ρ(n·v = " << NoV << ") = " << albedo(table, c.metallic, NoV)
+                                  << upper << " (ρ(n·v = " << NoV << ") = " << albedo(table, c.metallic, c.multipleScattering, NoV)
                                   << ", tol " << toleranceAbove(c.mode) << ")";
                 if (!(value >= bound)) {
                     if (++belowBound <= 5)
                         ADD_FAILURE() << "pixel " << x << "," << y << " ch " << ch << " = " << value
                                       << " < bound " << bound << " (ρ(n·v = " << NoV
-                                      << ") = " << albedo(table, c.metallic, NoV) << ", tol "
+                                      << ") = " << albedo(table, c.metallic, c.multipleScattering, NoV) << ", tol "
                                       << toleranceBelow(c.mode, NoV) << ")";
                 }
             }
@@ -254,6 +267,7 @@ TEST_P(IblFurnace, EveryPixelWithinItsSingleScatteringAlbedo) {
     EXPECT_EQ(aboveOne, 0);
     EXPECT_EQ(aboveBound, 0);
     EXPECT_EQ(belowBound, 0);
+    EXPECT_EQ(belowWhiteMetal, 0);
     EXPECT_LE(maxRho, 1.0 + 1e-5) << "the CPU albedo itself exceeds 1";
     EXPECT_GT(covered, 1000);
 
@@ -282,7 +296,8 @@ std::vector<FurnaceCase> furnaceCases() {
                                   std::pair{pbr::IblMode::Importance, false}})
         for (float metallic : {0.0f, 1.0f})
             for (float roughness : {0.0f, 0.25f, 0.5f, 0.75f, 1.0f})
-                cases.push_back({mode, roughness, metallic, panorama});
+                for (bool ms : {false, true})
+                    cases.push_back({mode, roughness, metallic, panorama, ms});
     return cases;
 }
 

@@ -182,6 +182,9 @@ TEST(IblPrefilter, SplitSumLookupReadsTheLevelOfItsRoughness) {
         scene.environment.file = linearPanorama(c, b);
         scene.render.ibl = IblMode::SplitSum;
         scene.render.view = DebugView::Specular;
+        // The lookup alone: no energy compensation, no curvature-widened roughness.
+        scene.render.multipleScattering = false;
+        scene.render.specularAntiAliasing = false;
         MaterialOverride& m = test::material0(scene);
         m.baseColorFactor = glm::vec4(1.0f);
         m.metallicFactor = 1.0f;

@@ -78,6 +78,8 @@ pbr::Scene gridScene(pbr::IblMode mode, pbr::DebugView view) {
     scene.render.ambient = 0.0f;
     scene.render.view = view;
     scene.render.background = pbr::BackgroundKind::Transparent;
+    // The modes' own lobes at the grid's roughness (curvature would widen the mirror spheres').
+    scene.render.specularAntiAliasing = false;
     return scene;
 }
 

@@ -42,7 +42,9 @@ inline CameraMatrices cameraOf(const Scene& scene, int width, int height) {
 // The builtin unit sphere at the origin in the dark: no IBL, no ambient, black uniform
 // environment, transparent background, no MSAA, seen from (0, 0, 4) down −Z with +Y up. The
 // image is odd-sized so the centre pixel's sample is exactly on the optical axis, which hits the
-// sphere's vertex at (0, 0, 1) (normal +Z).
+// sphere's vertex at (0, 0, 1) (normal +Z). The single-scattering BRDF at the material's own
+// roughness, so closed forms apply: multiple scattering and specular anti-aliasing are off (their
+// own tests, tests/render/shading_terms_test.cpp, switch them on).
 inline Scene darkSphereScene(int size = 65) {
     Scene scene;
     ModelDesc sphere;
@@ -60,6 +62,8 @@ inline Scene darkSphereScene(int size = 65) {
     scene.render.ibl = IblMode::Off;
     scene.render.ambient = 0.0f;
     scene.render.background = BackgroundKind::Transparent;
+    scene.render.multipleScattering = false;
+    scene.render.specularAntiAliasing = false;
     return scene;
 }
 

@@ -111,9 +111,10 @@ TEST(SceneRoundTrip, DefaultsAreFilledIn) {
     const json j = sceneToJson(s);
     EXPECT_EQ(j["render"]["width"], 512);
     EXPECT_EQ(j["render"]["height"], 512);
-    EXPECT_EQ(j["render"]["msaa"], 4);
+    // MSAA, samples and the shading terms come from the quality preset (tests/scene/quality_preset_test.cpp).
+    EXPECT_EQ(j["render"]["quality"], "default");
+    EXPECT_FALSE(j["render"].contains("msaa"));
     EXPECT_EQ(j["render"]["ibl"], "importance");
-    EXPECT_EQ(j["render"]["samples"], 16);
     EXPECT_EQ(j["render"]["tonemap"], "neutral");
     EXPECT_EQ(j["render"]["view"], "final");
     EXPECT_EQ(j["render"]["background"], "environment");
