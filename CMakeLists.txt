@@ -42,7 +42,7 @@ include(cmake/Modules.cmake)
 configure_file(src/core/version.cpp.in ${CMAKE_BINARY_DIR}/generated/version.cpp @ONLY)
 
 # Modules, dependencies one way (see docs/architecture.md).
-pbr_module(core   DEPS Threads::Threads EXTRA_SOURCES ${CMAKE_BINARY_DIR}/generated/version.cpp)
+pbr_module(core   DEPS Threads::Threads nlohmann_json::nlohmann_json EXTRA_SOURCES ${CMAKE_BINARY_DIR}/generated/version.cpp)
 pbr_module(image  DEPS pbr_core OpenImageIO::OpenImageIO)
 pbr_module(compare DEPS pbr_image nlohmann_json::nlohmann_json)
 pbr_module(assets DEPS pbr_image TinyGLTF::TinyGLTF glm::glm nlohmann_json::nlohmann_json)

@@ -12,6 +12,7 @@
 #include "assets/gltf_mesh.h"
 #include "assets/gltf_requirements.h"
 #include "assets/gltf_scene.h"
+#include "core/json_text.h"
 
 namespace pbr {
 namespace {
@@ -76,6 +77,22 @@ void warnIgnoredFeatures(const tinygltf::Model& doc, const std::string& file, st
     if (!doc.animations.empty()) warnings.push_back(file + ": animations ignored (static pose)");
 }
 
+// tinygltf passes nlohmann's exception text on; for a .gltf that is not valid JSON, read it with
+// the project's JSON reader instead, which locates the problem (FILE:LINE:COL, or the pointer).
+[[noreturn]] void throwLoadError(const std::filesystem::path& path, const std::string& err) {
+    const std::string file = path.string();
+    if (!isBinaryGltf(path)) {
+        std::ifstream in(path, std::ios::binary);
+        const std::string text((std::istreambuf_iterator<char>(in)), {});
+        parseJsonText(text, file);  // throws a located JsonTextError when the JSON is bad
+    }
+    std::string message =
+        trimmed(withoutJsonExceptionPrefix(err.empty() ? "cannot parse glTF" : err));
+    if (message.find("\"asset\" object not found") != std::string::npos)
+        message = "not a glTF 2.0 file: " + message;
+    throw InputError(file, message);
+}
+
 }  // namespace
 
 Model loadGltf(const std::filesystem::path& path) {
@@ -95,7 +112,7 @@ Model loadGltf(const std::filesystem::path& path) {
         // tinygltf rejects some extensions' data (Draco primitives have indices without a
         // bufferView) before we see extensionsRequired; name the extension, not the symptom.
         rejectUnsupportedRequired(gltf::declaredRequiredExtensions(path), file);
-        throw InputError(file, trimmed(err.empty() ? "cannot parse glTF" : err));
+        throwLoadError(path, err);
     }
 
     Model model;

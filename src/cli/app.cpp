@@ -1,11 +1,14 @@
 #include "cli/app.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <vector>
 
 #include "cli/command.h"
 #include "core/error.h"
+#include "core/json_text.h"
 #include "core/log.h"
+#include "core/suggest.h"
 #include "core/version.h"
 
 namespace pbr::cli {
@@ -23,6 +26,19 @@ Exit codes: 0 success, 1 a render or comparison failed, 2 bad usage or bad input
 Messages go to stderr; stdout carries only machine-readable output (--json, --dump-scene).
 Documentation: README.md and docs/ in the source tree.)";
 
+// "pbrender render" when the parse failed inside `render`: the help that explains the error.
+std::string commandPath(const CLI::App& app) {
+    std::string path = app.get_name();
+    for (const CLI::App* cur = &app;;) {
+        const CLI::App* next = nullptr;
+        for (const CLI::App* sub : cur->get_subcommands([](const CLI::App*) { return true; }))
+            if (sub->parsed()) next = sub;
+        if (!next) return path;
+        path += " " + next->get_name();
+        cur = next;
+    }
+}
+
 }  // namespace
 
 int runApp(int argc, const char* const* argv) {
@@ -37,6 +53,21 @@ int runApp(int argc, const char* const* argv) {
 
     std::vector<Command> commands = {registerRenderCommand(app), registerInfoCommand(app),
                                      registerCompareCommand(app), registerValidateCommand(app)};
+    if (argc <= 1) {  // bare `pbrender`: the overview, not an error
+        std::printf("%s", app.help().c_str());
+        return kExitOk;
+    }
+    std::vector<std::string> names;  // of the visible subcommands
+    for (const CLI::App* sub :
+         app.get_subcommands([](const CLI::App* s) { return !s->get_group().empty(); }))
+        names.push_back(sub->get_name());
+    if (const std::string first = argv[1];
+        first[0] != '-' && std::find(names.begin(), names.end(), first) == names.end() &&
+        !app.get_subcommands([&](const CLI::App* s) { return s->get_name() == first; }).size()) {
+        std::fprintf(stderr, "error: %s\nRun 'pbrender --help' for usage.\n",
+                     unknownNameMessage("subcommand", first, names).c_str());
+        return kExitBadInput;
+    }
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
@@ -46,7 +77,8 @@ int runApp(int argc, const char* const* argv) {
     } catch (const CLI::CallForVersion& e) {
         return app.exit(e);
     } catch (const CLI::ParseError& e) {
-        std::fprintf(stderr, "error: %s\nRun 'pbrender --help' for usage.\n", e.what());
+        std::fprintf(stderr, "error: %s\nRun '%s --help' for usage.\n", e.what(),
+                     commandPath(app).c_str());
         return kExitBadInput;
     }
     log::setLevel(quiet ? log::Level::Quiet : verbose ? log::Level::Verbose : log::Level::Normal);
@@ -59,6 +91,10 @@ int runApp(int argc, const char* const* argv) {
         return kExitBadInput;
     } catch (const RenderError& e) {
         std::fprintf(stderr, "error: render failed: %s\n", e.what());
+        return kExitFailed;
+    } catch (const nlohmann::json::exception& e) {  // a bug: input JSON is read by core/json_text
+        std::fprintf(stderr, "error: internal error: %s\n",
+                     withoutJsonExceptionPrefix(e.what()).c_str());
         return kExitFailed;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "error: %s\n", e.what());

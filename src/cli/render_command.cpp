@@ -1,9 +1,9 @@
 // `pbrender render [SCENE] -o FILE...`: load a scene (or the built-in default), render it once,
 // write every requested output from that one image.
+#include <charconv>
 #include <cstdio>
 #include <fstream>
 #include <memory>
-
 #include <nlohmann/json.hpp>
 
 #include "cli/aov.h"
@@ -11,6 +11,7 @@
 #include "cli/outputs.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/json_text.h"
 #include "core/log.h"
 #include "core/version.h"
 #include "environment/ibl_cache.h"
@@ -40,26 +41,33 @@ struct RenderArgs {
     std::string tonemap, ibl, view;
 };
 
-void addShortcut(std::vector<std::string>& sets, const char* key, const std::string& value) {
-    sets.push_back(std::string("render.") + key + "=" + value);
-}
-
-std::vector<std::string> allSets(const RenderArgs& a) {
-    std::vector<std::string> sets = a.sets;
-    if (a.width) addShortcut(sets, "width", std::to_string(*a.width));
-    if (a.height) addShortcut(sets, "height", std::to_string(*a.height));
-    if (a.msaa) addShortcut(sets, "msaa", std::to_string(*a.msaa));
-    if (a.samples) addShortcut(sets, "samples", std::to_string(*a.samples));
-    if (a.exposure) addShortcut(sets, "exposure", nlohmann::json(*a.exposure).dump());
-    if (!a.tonemap.empty()) addShortcut(sets, "tonemap", nlohmann::json(a.tonemap).dump());
-    if (!a.ibl.empty()) addShortcut(sets, "ibl", nlohmann::json(a.ibl).dump());
-    if (!a.view.empty()) addShortcut(sets, "view", nlohmann::json(a.view).dump());
-    return sets;
+// Shortcut flags become --sets that keep their flag, so errors name `--tonemap filmic`.
+std::vector<FlagOverride> shortcutOverrides(const RenderArgs& a) {
+    std::vector<FlagOverride> flags;
+    auto add = [&](const char* flag, const char* key, const std::string& text,
+                   const std::string& json) {
+        flags.push_back({flag, text, std::string("render.") + key + "=" + json});
+    };
+    if (a.width) add("--width", "width", std::to_string(*a.width), std::to_string(*a.width));
+    if (a.height) add("--height", "height", std::to_string(*a.height), std::to_string(*a.height));
+    if (a.msaa) add("--msaa", "msaa", std::to_string(*a.msaa), std::to_string(*a.msaa));
+    if (a.samples)
+        add("--samples", "samples", std::to_string(*a.samples), std::to_string(*a.samples));
+    if (a.exposure) {
+        char text[32];
+        *std::to_chars(text, text + sizeof text - 1, *a.exposure).ptr = '\0';  // shortest: "1.5"
+        add("--exposure", "exposure", text, text);
+    }
+    if (!a.tonemap.empty()) add("--tonemap", "tonemap", a.tonemap, dumpJson(a.tonemap));
+    if (!a.ibl.empty()) add("--ibl", "ibl", a.ibl, dumpJson(a.ibl));
+    if (!a.view.empty()) add("--view", "view", a.view, dumpJson(a.view));
+    return flags;
 }
 
 Scene resolveScene(const RenderArgs& a) {
     SceneLoadOptions options;
-    options.sets = allSets(a);
+    options.sets = a.sets;
+    options.flags = shortcutOverrides(a);
     for (const auto& p : a.searchPaths) options.searchPaths.emplace_back(p);
     if (a.scene.empty()) return applySetsToScene(defaultScene(), options);
     return loadSceneFile(a.scene, options);

@@ -1,5 +1,6 @@
 #include "compare/tolerance.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -7,6 +8,8 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/json_text.h"
+#include "core/suggest.h"
 
 namespace pbr::compare {
 namespace {
@@ -26,12 +29,12 @@ double number(const json& j, const std::string& where, const std::string& pointe
 }
 
 // Rejects keys outside `known`: a misspelt tolerance must not silently become "no tolerance".
-void checkKeys(const json& obj, std::initializer_list<const char*> known, const std::string& where,
+void checkKeys(const json& obj, const std::vector<std::string>& known, const std::string& where,
                const std::string& pointer) {
     for (const auto& [key, value] : obj.items()) {
-        bool ok = false;
-        for (const char* k : known) ok |= key == k;
-        if (!ok) throw InputError(where + ":" + pointer + "/" + key, "unknown tolerance key");
+        if (std::find(known.begin(), known.end(), key) == known.end())
+            throw InputError(where + ":" + pointer + "/" + key,
+                             unknownNameMessage("tolerance key", key, known));
     }
 }
 
@@ -91,12 +94,7 @@ PixelCompareOptions pixelOptions(const Tolerance& t) {
 }
 
 Tolerance parseTolerance(std::string_view text, const std::string& where) {
-    json j;
-    try {
-        j = json::parse(text);
-    } catch (const json::parse_error& e) {
-        throw InputError(where, std::string("invalid JSON: ") + e.what());
-    }
+    const json j = parseJsonText(text, where);
     if (!j.is_object()) throw InputError(where, "expected a JSON object of tolerances");
     checkKeys(j,
               {"threshold", "relative_threshold", "fail_fraction", "shift_radius", "flip",

@@ -1,7 +1,6 @@
 #include "scene/scene_diagnostics.h"
 
 #include <algorithm>
-#include <cctype>
 
 namespace pbr {
 
@@ -25,11 +24,36 @@ bool SceneError::onlyMissingFiles() const {
 }
 
 void Diagnostics::error(const std::string& pointer, const std::string& message) {
-    problems.push_back({where(pointer), message, false});
+    problems.push_back({where(pointer), withOverrideNote(pointer, message), false});
 }
 
 void Diagnostics::missingFile(const std::string& pointer, const std::string& message) {
-    problems.push_back({where(pointer), message, true});
+    problems.push_back({where(pointer), withOverrideNote(pointer, message), true});
+}
+
+bool pointerWithin(const std::string& pointer, const std::string& ancestor) {
+    return pointer.compare(0, ancestor.size(), ancestor) == 0 &&
+           (pointer.size() == ancestor.size() || pointer[ancestor.size()] == '/');
+}
+
+std::string Diagnostics::where(const std::string& pointer) const {
+    for (auto it = overrides.rbegin(); it != overrides.rend(); ++it)
+        if (pointerWithin(pointer, it->pointer))
+            return it->origin + ": " + (pointer.empty() ? "/" : pointer);
+    return file + ":" + pointer;
+}
+
+// A problem with an object that overrides wrote values into (camera position and target
+// coincide after --set camera.position=...) names those overrides.
+std::string Diagnostics::withOverrideNote(const std::string& pointer,
+                                          const std::string& message) const {
+    if (pointer.empty() || pointer == "/") return message;
+    std::string inside;
+    for (const AppliedOverride& o : overrides)
+        if (o.pointer != pointer && pointerWithin(o.pointer, pointer) &&
+            inside.find(o.origin) == std::string::npos)
+            inside += (inside.empty() ? "" : ", ") + o.origin;
+    return inside.empty() ? message : message + " (values set by " + inside + ")";
 }
 
 void Diagnostics::throwIfAny() const {
@@ -52,52 +76,6 @@ std::string childPointer(const std::string& parent, std::string_view key) {
 
 std::string childPointer(const std::string& parent, size_t index) {
     return parent + "/" + std::to_string(index);
-}
-
-size_t editDistance(std::string_view a, std::string_view b) {
-    std::vector<size_t> prev(b.size() + 1), cur(b.size() + 1);
-    for (size_t j = 0; j <= b.size(); ++j) prev[j] = j;
-    for (size_t i = 1; i <= a.size(); ++i) {
-        cur[0] = i;
-        for (size_t j = 1; j <= b.size(); ++j) {
-            const bool same = std::tolower(static_cast<unsigned char>(a[i - 1])) ==
-                              std::tolower(static_cast<unsigned char>(b[j - 1]));
-            cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (same ? 0 : 1)});
-        }
-        std::swap(prev, cur);
-    }
-    return prev[b.size()];
-}
-
-std::string joinNames(const std::vector<std::string>& names) {
-    std::string out;
-    for (const std::string& n : names) out += (out.empty() ? "" : ", ") + ("'" + n + "'");
-    return out.empty() ? "(none)" : out;
-}
-
-std::string unknownNameMessage(std::string_view what, std::string_view name,
-                               const std::vector<std::string>& allowed) {
-    const std::string head = "unknown " + std::string(what) + " '" + std::string(name) + "'";
-    const std::string* best = nullptr;
-    size_t bestDistance = 0;
-    for (const std::string& candidate : allowed) {
-        const size_t d = editDistance(name, candidate);
-        if (!best || d < bestDistance) best = &candidate, bestDistance = d;
-    }
-    // A suggestion only when it is plausibly a typo, not merely the least different name.
-    const size_t limit = std::max<size_t>(2, name.size() / 3);
-    if (best && bestDistance <= limit) return head + " (did you mean '" + *best + "'?)";
-    return head + "; allowed: " + joinNames(allowed);
-}
-
-LineColumn lineColumn(std::string_view text, size_t offset) {
-    LineColumn lc;
-    const size_t end = std::min(offset, text.size());
-    for (size_t i = 0; i < end; ++i) {
-        if (text[i] == '\n') ++lc.line, lc.column = 1;
-        else ++lc.column;
-    }
-    return lc;
 }
 
 }  // namespace pbr

@@ -8,18 +8,33 @@
 #include <string_view>
 #include <vector>
 
+#include "core/suggest.h"  // editDistance, unknownNameMessage, joinNames
 #include "scene/scene_json.h"
 
 namespace pbr {
 
+// A --set or flag applied to the document, and the pointer of the value it wrote.
+struct AppliedOverride {
+    std::string pointer;  // "/camera/fov"
+    std::string origin;   // "--set 2 'camera.fov=abc'", "--tonemap filmic"
+};
+
+// True if `pointer` is `ancestor` or lies inside it ("/a/b" is within "/a", "/ab" is not).
+bool pointerWithin(const std::string& pointer, const std::string& ancestor);
+
 struct Diagnostics {
     std::string file;  // as shown in messages
     std::vector<SceneProblem> problems;
+    std::vector<AppliedOverride> overrides;  // in the order applied: the last one wins
 
     void error(const std::string& pointer, const std::string& message);
     void missingFile(const std::string& pointer, const std::string& message);
-    std::string where(const std::string& pointer) const { return file + ":" + pointer; }
+    // "FILE:/pointer", or "ORIGIN: /pointer" when an override wrote the value there.
+    std::string where(const std::string& pointer) const;
     void throwIfAny() const;
+
+  private:
+    std::string withOverrideNote(const std::string& pointer, const std::string& message) const;
 };
 
 // The name a scene file has in messages: its path as given, or "<built-in scene>".
@@ -28,20 +43,5 @@ std::string displayName(const std::filesystem::path& sourceFile);
 // RFC 6901: "~" → "~0", "/" → "~1".
 std::string childPointer(const std::string& parent, std::string_view key);
 std::string childPointer(const std::string& parent, size_t index);
-
-// Case-insensitive Levenshtein distance.
-size_t editDistance(std::string_view a, std::string_view b);
-
-// "unknown key 'x' (did you mean 'y'?)" or "unknown key 'x'; allowed: a, b, c".
-std::string unknownNameMessage(std::string_view what, std::string_view name,
-                               const std::vector<std::string>& allowed);
-
-std::string joinNames(const std::vector<std::string>& names);
-
-// 1-based line and column of byte `offset` (0-based) in `text`.
-struct LineColumn {
-    size_t line = 1, column = 1;
-};
-LineColumn lineColumn(std::string_view text, size_t offset);
 
 }  // namespace pbr

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "core/json_text.h"
+
 namespace pbr {
 
 namespace {
@@ -14,7 +16,13 @@ std::string formatBound(double v) {
     return s.str();
 }
 
-std::string got(const json& v) { return std::string(", got ") + v.type_name(); }
+// ", got string \"abc\"": the type, and the value itself when it is short enough to quote.
+std::string got(const json& v) {
+    std::string text = std::string(", got ") + v.type_name();
+    if (v.is_structured() || v.is_null()) return text;
+    const std::string value = dumpJson(v);
+    return value.size() <= 60 ? text + " " + value : text;
+}
 
 }  // namespace
 

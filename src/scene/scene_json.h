@@ -3,21 +3,35 @@
 #pragma once
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "core/error.h"
 #include "scene/scene.h"
 
 namespace pbr {
 
+// A command-line flag that stands for a --set (`--tonemap aces` is render.tonemap="aces"), so it
+// is validated like the file and named by its flag in messages.
+struct FlagOverride {
+    std::string flag;        // "--tonemap"
+    std::string value;       // its argument as given: "aces"
+    std::string assignment;  // the --set it stands for: render.tonemap="aces"
+};
+
 struct SceneLoadOptions {
     std::vector<std::filesystem::path> searchPaths;  // --search-path entries, in order
-    std::vector<std::string> sets;                   // --set PATH=VALUE overrides, applied in order
+    std::vector<std::string> sets;    // --set PATH=VALUE overrides, applied in order ("--set N")
+    std::vector<FlagOverride> flags;  // applied after `sets`, in order
 };
+
+// Where an override came from, as messages name it: "--set 2 'camera.fov=abc'" (N counts from 1
+// among options.sets) or "--tonemap filmic".
+std::string setOrigin(size_t index, std::string_view assignment);
+std::string flagOrigin(const FlagOverride& flag);
 
 // One problem in a scene document. `where` is "FILE:/json/pointer" or "FILE:LINE:COL".
 struct SceneProblem {
@@ -37,23 +51,28 @@ private:
     std::vector<SceneProblem> problems_;
 };
 
-// Reads, applies options.sets, validates. Throws SceneError.
+// Reads, applies options.sets and options.flags, validates. Throws SceneError; a problem in a value
+// an override set is located by the override ("--set 2 'camera.fov=abc': /camera/fov: ...").
 Scene loadSceneFile(const std::filesystem::path& file, const SceneLoadOptions& options);
 
 // Validates an already parsed document; `sourceFile` names it in messages and anchors relative
-// paths (empty: the current directory). Throws SceneError. options.sets are NOT applied here.
+// paths (empty: the current directory). Throws SceneError. options.sets/flags are NOT applied here.
 Scene parseScene(const nlohmann::json& doc, const std::filesystem::path& sourceFile,
                  const SceneLoadOptions& options);
 
-// Applies options.sets to an existing scene (e.g. defaultScene()): sceneToJson → set → parse.
+// Applies options.sets and options.flags to an existing scene (e.g. defaultScene()): sceneToJson →
+// set → parse.
 Scene applySetsToScene(const Scene& scene, const SceneLoadOptions& options);
 
 // The fully resolved document (every default written out); parseScene reads it back unchanged.
 nlohmann::json sceneToJson(const Scene& scene);
 
-// One --set override, "a.b[2].c=VALUE": VALUE is JSON if it parses as JSON, else a string; null
-// removes the key; [+] appends. Creates missing objects. Throws InputError naming the assignment.
-void applySetOverride(nlohmann::json& doc, std::string_view assignment);
+// One --set override, "a.b[2].c=VALUE": VALUE is JSON if it parses as JSON, else a string (but
+// text starting with [, { or " must be valid JSON); null removes the key; [+] appends. Creates
+// missing objects. Throws InputError naming `origin` (default: "--set 'ASSIGNMENT'"). Returns the
+// JSON pointer of the value it set, or nullopt when it removed one.
+std::optional<std::string> applySetOverride(nlohmann::json& doc, std::string_view assignment,
+                                            const std::string& origin = {});
 
 // Applies a model's material overrides (by name or index) and loads replacement textures.
 // Throws InputError naming the override's JSON pointer and listing the model's material names.

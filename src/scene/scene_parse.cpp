@@ -2,6 +2,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/json_text.h"
 #include "image/image_io.h"
 #include "scene/scene_parse_parts.h"
 
@@ -60,14 +61,6 @@ void parseOutputs(ParseContext& ctx, const json& v, const std::string& ptr,
         }
         out.push_back(absoluteNormal(ctx.sceneDir / *text));
     }
-}
-
-// nlohmann's message without its "[json.exception...] parse error at line L, column C: " prefix,
-// which we replace with FILE:LINE:COL computed from the byte offset.
-std::string parseErrorText(const std::string& what) {
-    const size_t start = what.find("parse error");
-    const size_t colon = what.find(": ", start == std::string::npos ? 0 : start);
-    return colon == std::string::npos ? what : what.substr(colon + 2);
 }
 
 }  // namespace
@@ -145,7 +138,14 @@ void parseRender(ParseContext& ctx, const json& v, const std::string& ptr, Rende
 }
 
 Scene parseScene(const json& doc, const fs::path& sourceFile, const SceneLoadOptions& options) {
-    ParseContext ctx{Diagnostics{displayName(sourceFile), {}}, searchRoots(sourceFile, options), {}};
+    return parseSceneDocument(doc, sourceFile, options, {});
+}
+
+Scene parseSceneDocument(const json& doc, const fs::path& sourceFile,
+                         const SceneLoadOptions& options,
+                         const std::vector<AppliedOverride>& overrides) {
+    ParseContext ctx{
+        Diagnostics{displayName(sourceFile), {}, overrides}, searchRoots(sourceFile, options), {}};
     ctx.sceneDir = ctx.roots.front().dir;
     Scene scene;
     if (!sourceFile.empty()) scene.sourceFile = absoluteNormal(sourceFile);
@@ -188,23 +188,12 @@ Scene loadSceneFile(const fs::path& file, const SceneLoadOptions& options) {
 
     json doc;
     try {
-        doc = json::parse(text, nullptr, true, /*ignore_comments=*/true);
-    } catch (const json::parse_error& e) {
-        // e.byte is 1-based: the position of the character that could not be read.
-        const LineColumn lc = lineColumn(text, e.byte > 0 ? e.byte - 1 : 0);
-        throw SceneError({{name + ":" + std::to_string(lc.line) + ":" + std::to_string(lc.column),
-                           parseErrorText(e.what()), false}});
+        doc = parseJsonText(text, name, {.allowComments = true});
+    } catch (const JsonTextError& e) {
+        throw SceneError({{e.where(), e.problem(), false}});
     }
-    std::vector<SceneProblem> setProblems;
-    for (const std::string& set : options.sets) {
-        try {
-            applySetOverride(doc, set);
-        } catch (const InputError& e) {
-            setProblems.push_back({name, e.what(), false});
-        }
-    }
-    if (!setProblems.empty()) throw SceneError(setProblems);
-    return parseScene(doc, file, options);
+    const std::vector<AppliedOverride> applied = applyOverrides(doc, options);
+    return parseSceneDocument(doc, file, options, applied);
 }
 
 }  // namespace pbr

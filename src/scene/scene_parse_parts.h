@@ -29,6 +29,16 @@ CameraDesc parseCamera(ParseContext& ctx, const json& v, const std::string& ptr,
                        const std::vector<ModelDesc>& models);
 void parseRender(ParseContext& ctx, const json& v, const std::string& ptr, RenderSettings& out);
 
+// Validates a document whose overrides are already applied; problems in values they wrote are
+// located by the override (Diagnostics::where).
+Scene parseSceneDocument(const json& doc, const std::filesystem::path& sourceFile,
+                         const SceneLoadOptions& options,
+                         const std::vector<AppliedOverride>& overrides);
+
+// scene_set.cpp: applies options.sets, then options.flags. Throws SceneError naming each override
+// that cannot be applied.
+std::vector<AppliedOverride> applyOverrides(json& doc, const SceneLoadOptions& options);
+
 // Euler angles in degrees, applied X, then Y, then Z about the fixed world axes (R = Rz·Ry·Rx).
 glm::quat eulerXyzDegreesToQuat(const glm::vec3& degrees);
 

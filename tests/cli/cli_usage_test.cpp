@@ -28,13 +28,42 @@ TEST(CliUsage, VersionPrintsVersion) {
 }
 
 TEST(CliUsage, BadUsageExitsTwoWithMessageOnStderr) {
-    for (const char* args : {"", "frobnicate", "render --no-such-flag", "render --width abc",
+    for (const char* args : {"frobnicate", "render --no-such-flag", "render --width abc",
                              "render /nonexistent/scene.json -o a.png"}) {
         const RunResult r = runPbrender(args);
         EXPECT_EQ(r.exitCode, 2) << args << "\n" << r.err;
         EXPECT_FALSE(r.err.empty()) << args;
         EXPECT_TRUE(r.out.empty()) << args << ": stdout must stay clean\n" << r.out;
     }
+}
+
+TEST(CliUsage, BarePbrenderPrintsTheOverview) {
+    const RunResult r = runPbrender("");
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_TRUE(contains(r.out, "Usage: pbrender")) << r.out;
+    EXPECT_TRUE(contains(r.out, "Exit codes")) << r.out;
+}
+
+TEST(CliUsage, ErrorsPointAtTheSubcommandsHelp) {
+    const std::pair<const char*, const char*> cases[] = {
+        {"render --width abc", "Run 'pbrender render --help'"},
+        {"compare only-one.png", "Run 'pbrender compare --help'"},
+        {"info --bogus", "Run 'pbrender info --help'"},
+        {"render -q --no-such-flag", "Run 'pbrender render --help'"},
+    };
+    for (const auto& [args, hint] : cases) {
+        const RunResult r = runPbrender(args);
+        EXPECT_EQ(r.exitCode, 2) << args;
+        EXPECT_TRUE(contains(r.err, hint)) << args << "\n" << r.err;
+    }
+}
+
+TEST(CliUsage, UnknownSubcommandSuggestsTheNearestOne) {
+    const RunResult r = runPbrender("rendr scene.json");
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_TRUE(contains(r.err, "unknown subcommand 'rendr' (did you mean 'render'?)")) << r.err;
+    const RunResult far = runPbrender("frobnicate");
+    EXPECT_TRUE(contains(far.err, "allowed: 'render', 'info', 'compare', 'validate'")) << far.err;
 }
 
 TEST(CliUsage, UnknownOutputExtensionIsRejectedBeforeRendering) {

@@ -19,13 +19,21 @@ inline std::string readFile(const std::filesystem::path& p) {
     return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
+// The executable under test: the build's, or $PBRENDER_TEST_EXE (an installed binary, or an older
+// build to check that a test fails without a fix).
+inline std::string pbrenderExe() {
+    const char* exe = std::getenv("PBRENDER_TEST_EXE");
+    return exe && *exe ? exe : PBRENDER_EXE;
+}
+
 // `args` is appended to the executable path as shell words; `env` is prefixed (e.g. "A=1 ").
 // The IBL cache goes to the build folder, so tests never read entries left by older builds.
 inline RunResult runPbrender(const std::string& args, const std::string& env = "") {
     static int counter = 0;
     const auto base = std::filesystem::temp_directory_path() /
                       ("pbr_cli_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-    const std::string cmd = "XDG_CACHE_HOME='" PBR_BINARY_DIR "/test-cache' " + env + " '" PBRENDER_EXE "' " + args + " >'" + base.string() + ".out' 2>'" +
+    const std::string cmd = "XDG_CACHE_HOME='" PBR_BINARY_DIR "/test-cache' " + env + " '" +
+                            pbrenderExe() + "' " + args + " >'" + base.string() + ".out' 2>'" +
                             base.string() + ".err'";
     const int status = std::system(cmd.c_str());
     RunResult r;

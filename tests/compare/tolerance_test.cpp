@@ -52,10 +52,16 @@ TEST(Tolerance, FlipOnlyToleranceSkipsThePixelCheck) {
 }
 
 TEST(Tolerance, ErrorsNameTheFileAndPointer) {
-    EXPECT_NE(parseError("{ not json").find("tol.json: invalid JSON"), std::string::npos);
-    EXPECT_NE(parseError("[1, 2]").find("expected a JSON object"), std::string::npos);
-    EXPECT_NE(parseError(R"({"treshold": 0.1})").find("tol.json:/treshold: unknown tolerance key"),
+    EXPECT_NE(parseError("{ not json").find("tol.json:1:4: syntax error"), std::string::npos);
+    EXPECT_NE(parseError(R"({"threshold": 1e999})")
+                  .find("tol.json:/threshold: number '1e999' does not fit a double"),
               std::string::npos);
+    EXPECT_NE(parseError("[1, 2]").find("expected a JSON object"), std::string::npos);
+    EXPECT_NE(
+        parseError(R"({"treshold": 0.1})")
+            .find(
+                "tol.json:/treshold: unknown tolerance key 'treshold' (did you mean 'threshold'?)"),
+        std::string::npos);
     EXPECT_NE(parseError(R"({"flip": {"p90": 0.1}})").find("tol.json:/flip/p90"),
               std::string::npos);
     EXPECT_NE(parseError(R"({"threshold": "0.1"})").find("tol.json:/threshold: expected a number"),

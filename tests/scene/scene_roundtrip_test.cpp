@@ -162,7 +162,8 @@ TEST(SceneSet, AppliesToTheDefaultScene) {
 
     options.sets = {"render.msaa=16"};
     const std::string msg = test::sceneErrorOf([&] { applySetsToScene(defaultScene(), options); });
-    EXPECT_THAT(msg, HasSubstr("<built-in scene>:/render/msaa: msaa must be 1, 2, 4 or 8"));
+    EXPECT_THAT(msg,
+                HasSubstr("--set 1 'render.msaa=16': /render/msaa: msaa must be 1, 2, 4 or 8"));
 }
 
 TEST(SceneSet, AppliedBeforeValidationWhenLoading) {
