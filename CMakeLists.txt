@@ -40,9 +40,17 @@ include(cmake/Shaders.cmake)
 include(cmake/Modules.cmake)
 
 configure_file(src/core/version.cpp.in ${CMAKE_BINARY_DIR}/generated/version.cpp @ONLY)
+# The git commit and build type, refreshed at every build (pbrender --version, image metadata).
+set(_build_info ${CMAKE_BINARY_DIR}/generated/build_info.cpp)
+set(_build_info_cmd ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUT=${_build_info}
+    -DBUILD_TYPE=${CMAKE_BUILD_TYPE} -P ${CMAKE_SOURCE_DIR}/cmake/BuildInfo.cmake)
+execute_process(COMMAND ${_build_info_cmd})
+add_custom_target(pbr_build_info COMMAND ${_build_info_cmd} BYPRODUCTS ${_build_info} VERBATIM)
 
 # Modules, dependencies one way (see docs/architecture.md).
-pbr_module(core   DEPS Threads::Threads nlohmann_json::nlohmann_json EXTRA_SOURCES ${CMAKE_BINARY_DIR}/generated/version.cpp)
+pbr_module(core   DEPS Threads::Threads nlohmann_json::nlohmann_json
+           EXTRA_SOURCES ${CMAKE_BINARY_DIR}/generated/version.cpp ${_build_info})
+add_dependencies(pbr_core pbr_build_info)
 pbr_module(image  DEPS pbr_core OpenImageIO::OpenImageIO)
 pbr_module(compare DEPS pbr_image nlohmann_json::nlohmann_json)
 pbr_module(assets DEPS pbr_image TinyGLTF::TinyGLTF glm::glm nlohmann_json::nlohmann_json)

@@ -15,6 +15,7 @@ function(pbr_test_suite name)
     PBR_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     PBR_BINARY_DIR="${CMAKE_BINARY_DIR}"
     PBR_TEST_ASSET_ROOT="${PBRENDER_ASSET_ROOT_NORMAL}"
+    PBR_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
     PBRENDER_EXE="$<TARGET_FILE:pbrender>")
   if(ARG_NEEDS_EXE)  # runs the pbrender executable in subprocesses
     add_dependencies(test_${name} pbrender)

@@ -44,7 +44,8 @@ std::string commandPath(const CLI::App& app) {
 int runApp(int argc, const char* const* argv) {
     CLI::App app{"pbrender — a headless, physically based renderer for glTF 2.0 scenes", "pbrender"};
     app.footer(kFooter);
-    app.set_version_flag("--version", std::string("pbrender ") + std::string(version()));
+    app.set_version_flag("--version", versionLine(),
+                         "Print the version, git commit and build type, and exit");
     app.require_subcommand(1);
     app.fallthrough();  // -q/-v may also follow the subcommand
     bool quiet = false, verbose = false;

@@ -9,6 +9,7 @@
 #include "cli/aov.h"
 #include "cli/command.h"
 #include "cli/outputs.h"
+#include "cli/render_report.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/json_text.h"
@@ -64,11 +65,24 @@ std::vector<FlagOverride> shortcutOverrides(const RenderArgs& a) {
     return flags;
 }
 
-Scene resolveScene(const RenderArgs& a) {
+SceneLoadOptions sceneOptions(const RenderArgs& a) {
     SceneLoadOptions options;
     options.sets = a.sets;
     options.flags = shortcutOverrides(a);
     for (const auto& p : a.searchPaths) options.searchPaths.emplace_back(p);
+    return options;
+}
+
+// Arguments besides the scene's overrides that change what the output files hold.
+std::vector<std::string> provenanceArgs(const RenderArgs& a) {
+    std::vector<std::string> args;
+    if (!a.aov.empty()) args.insert(args.end(), {"--aov", a.aov});
+    if (a.fullFloat) args.push_back("--float");
+    return args;
+}
+
+Scene resolveScene(const RenderArgs& a) {
+    const SceneLoadOptions options = sceneOptions(a);
     if (a.scene.empty()) return applySetsToScene(defaultScene(), options);
     return loadSceneFile(a.scene, options);
 }
@@ -109,19 +123,18 @@ int runRender(const RenderArgs& a) {
     StageTimer parseTimer(stats, "parse");
     const Scene scene = resolveScene(a);
     parseTimer.stop();
-    if (a.dumpScene) {
-        std::printf("%s\n", sceneToJson(scene).dump(2).c_str());
-        return kExitOk;
-    }
+    if (a.dumpScene) return dumpResolvedScene(scene, a.outputs);
     std::vector<std::filesystem::path> outputs(a.outputs.begin(), a.outputs.end());
     if (outputs.empty()) outputs = scene.outputs;
     checkOutputs(outputs);
     if (!a.statsFile.empty()) checkWritable(a.statsFile);
+    warnUnusedDisplaySettings(outputs, a.sets, shortcutOverrides(a));
 
     const std::vector<DebugView> aovs = a.aov.empty() ? std::vector<DebugView>{} : parseAovList(a.aov);
     const std::filesystem::path cacheDir = a.noCache ? std::filesystem::path()
                                            : a.cacheDir.empty() ? defaultCacheDir()
                                                                 : std::filesystem::path(a.cacheDir);
+    logResolvedRender(scene, outputs, cacheDir, sceneOptions(a));
 
     StageTimer deviceTimer(stats, "device");
     Renderer renderer(GpuOptions{.deviceSelector = a.device, .validate = a.validate}, cacheDir);
@@ -148,10 +161,13 @@ int runRender(const RenderArgs& a) {
                          {"pbrender:device", renderer.device().name},
                          {"pbrender:driver", renderer.device().driverInfo},
                          {"pbrender:scene", sceneLabel(scene)}};
+    addProvenance(settings.metadata,
+                  {sceneLabel(scene), a.sets, shortcutOverrides(a), provenanceArgs(a)});
     writeOutputs(outputs, image, withAovs ? &withAovs->image : nullptr, settings);
     encodeTimer.stop();
 
     log::info(stats.summaryLine());
+    logStageTimings(stats);
     for (const auto& path : outputs) log::info("wrote " + path.string());
     if (!a.statsFile.empty()) writeStats(a.statsFile, stats);
     return kExitOk;

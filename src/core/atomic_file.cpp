@@ -30,6 +30,7 @@ fs::path folderOf(const fs::path& target) {
 }  // namespace
 
 void writeAtomically(const fs::path& target, const std::function<void(const fs::path&)>& write) {
+    createOutputFolder(target);
     const fs::path temp = temporarySibling(target);
     try {
         write(temp);
@@ -44,15 +45,31 @@ void writeAtomically(const fs::path& target, const std::function<void(const fs::
 }
 
 void checkWritable(const fs::path& target) {
-    const fs::path folder = folderOf(target);
     std::error_code ec;
-    if (!fs::is_directory(folder, ec))
-        throw InputError(target.string(), "output folder '" + folder.string() + "' does not exist");
     if (fs::is_directory(target, ec))
         throw InputError(target.string(), "output path is a folder, expected a file name");
-    if (::access(folder.c_str(), W_OK) != 0)
-        throw InputError(target.string(), "output folder '" + folder.string() +
+    // The nearest folder that exists: the missing ones below it are created when writing.
+    fs::path existing = folderOf(target);
+    while (!fs::exists(existing, ec) && existing.has_relative_path() &&
+           existing != existing.parent_path())
+        existing = existing.parent_path().empty() ? fs::path(".") : existing.parent_path();
+    if (fs::exists(existing, ec) && !fs::is_directory(existing, ec))
+        throw InputError(target.string(), "cannot create the output: '" + existing.string() +
+                                              "' is a file, not a folder");
+    if (::access(existing.c_str(), W_OK) != 0)
+        throw InputError(target.string(), "output folder '" + existing.string() +
                                               "' is not writable: " + std::strerror(errno));
+}
+
+void createOutputFolder(const fs::path& target) {
+    const fs::path folder = folderOf(target);
+    std::error_code ec;
+    if (fs::is_directory(folder, ec)) return;
+    checkWritable(target);  // names a parent that is a file
+    fs::create_directories(folder, ec);
+    if (ec)
+        throw InputError(target.string(), "cannot create the output folder '" + folder.string() +
+                                              "': " + ec.message());
 }
 
 }  // namespace pbr

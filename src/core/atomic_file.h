@@ -7,13 +7,18 @@
 
 namespace pbr {
 
-// Calls write(tempPath) and renames tempPath to `target` if it returns without throwing.
-// On any exception the temporary file is removed and the exception propagates.
+// Creates `target`'s missing folders (as Blender does), calls write(tempPath) and renames
+// tempPath to `target` if it returns without throwing. On any exception the temporary file is
+// removed and the exception propagates.
 void writeAtomically(const std::filesystem::path& target,
                      const std::function<void(const std::filesystem::path& tempPath)>& write);
 
-// Throws InputError unless `target`'s folder exists and a file can be created in it.
-// Used to reject bad output paths before any rendering starts.
+// Throws InputError unless `target` can be written: it is not a folder, and its nearest existing
+// ancestor is a writable folder (missing folders below it will be created), not a file ("'out' is
+// a file, not a folder"). Used to reject bad output paths before any rendering starts.
 void checkWritable(const std::filesystem::path& target);
+
+// Creates the missing folders above `target`. Throws InputError naming the one it cannot create.
+void createOutputFolder(const std::filesystem::path& target);
 
 }  // namespace pbr

@@ -67,6 +67,30 @@ CameraMatrices fromGltfCamera(const LoadedScene& scene, float aspect) {
     return m;
 }
 
+struct LookAt {
+    glm::vec3 eye, target, up;
+};
+
+// Automatic framing: look at the bounding sphere from +Z, raised 15°, at the distance that fits
+// it (or camera.fill of it, or camera.distance) — documented in docs/scene-format.md.
+LookAt autoFraming(const LoadedScene& scene, const CameraDesc& desc, float aspect) {
+    glm::vec3 lo, hi;
+    if (!sceneBounds(scene, lo, hi)) lo = hi = glm::vec3(0.0f);
+    LookAt v;
+    v.target = (lo + hi) * 0.5f;
+    const float radius = std::max(glm::length(hi - lo) * 0.5f, 1e-3f);
+    const float fovY = glm::radians(desc.fovDeg);
+    const float fovMin = std::min(fovY, 2.0f * std::atan(std::tan(fovY * 0.5f) * aspect));
+    const float fits = radius / std::sin(fovMin * 0.5f);  // the sphere touches the frame
+    const float distance = desc.distance ? *desc.distance
+                           : desc.fill   ? fits / *desc.fill
+                                         : fits * 1.05f;
+    const float elevation = glm::radians(15.0f);
+    v.eye = v.target + distance * glm::vec3(0.0f, std::sin(elevation), std::cos(elevation));
+    v.up = {0.0f, 1.0f, 0.0f};
+    return v;
+}
+
 }  // namespace
 
 CameraMatrices computeCamera(const LoadedScene& scene, float aspect) {
@@ -77,16 +101,8 @@ CameraMatrices computeCamera(const LoadedScene& scene, float aspect) {
     const float fovY = glm::radians(desc.fovDeg);
     glm::vec3 eye = desc.position, target = desc.target, up = desc.up;
     if (desc.mode == CameraMode::Auto) {
-        // Look at the bounding sphere from +Z, raised 15° — documented in docs/scene-format.md.
-        glm::vec3 lo, hi;
-        if (!sceneBounds(scene, lo, hi)) lo = hi = glm::vec3(0.0f);
-        target = (lo + hi) * 0.5f;
-        const float radius = std::max(glm::length(hi - lo) * 0.5f, 1e-3f);
-        const float fovMin = std::min(fovY, 2.0f * std::atan(std::tan(fovY * 0.5f) * aspect));
-        const float distance = radius / std::sin(fovMin * 0.5f) * 1.05f;
-        const float elevation = glm::radians(15.0f);
-        eye = target + distance * glm::vec3(0.0f, std::sin(elevation), std::cos(elevation));
-        up = {0.0f, 1.0f, 0.0f};
+        const LookAt framing = autoFraming(scene, desc, aspect);
+        eye = framing.eye, target = framing.target, up = framing.up;
     }
     m.position = eye;
     m.view = glm::lookAtRH(eye, target, up);
@@ -95,6 +111,40 @@ CameraMatrices computeCamera(const LoadedScene& scene, float aspect) {
     if (desc.farPlane > 0.0f) m.farPlane = desc.farPlane;
     m.projection = vulkanPerspective(fovY, aspect, m.nearPlane, m.farPlane);
     return m;
+}
+
+std::optional<CameraDesc> resolvedLookAt(const LoadedScene& scene, float aspect) {
+    const CameraDesc& desc = scene.scene.camera;
+    CameraDesc out;
+    out.mode = CameraMode::LookAt;
+    if (desc.mode == CameraMode::LookAt) return desc;
+    if (desc.mode == CameraMode::Auto) {
+        const LookAt v = autoFraming(scene, desc, aspect);
+        out.position = v.eye, out.target = v.target, out.up = v.up;
+        out.fovDeg = desc.fovDeg, out.nearPlane = desc.nearPlane, out.farPlane = desc.farPlane;
+        return out;
+    }
+    const CameraMatrices m = fromGltfCamera(scene, aspect);  // validates the camera reference
+    const PlacedModel& placed = scene.models[size_t(desc.model)];
+    const Camera* cam = nullptr;
+    for (size_t i = 0; i < placed.model.cameras.size() && !cam; ++i)
+        if (desc.gltfName ? placed.model.cameras[i].name == *desc.gltfName
+                          : int(i) == desc.gltfIndex.value_or(0))
+            cam = &placed.model.cameras[i];
+    if (!cam || !cam->perspective) return std::nullopt;
+    const glm::mat4 world = placed.transform * cam->world;
+    const glm::vec3 forward = -glm::normalize(glm::vec3(world[2]));
+    glm::vec3 lo, hi;
+    float along = 1.0f;  // target distance: the scene centre's depth, when it is in front
+    if (sceneBounds(scene, lo, hi))
+        along = std::max(glm::dot((lo + hi) * 0.5f - m.position, forward), 1e-3f);
+    out.position = m.position;
+    out.target = m.position + forward * along;
+    out.up = glm::normalize(glm::vec3(world[1]));
+    out.fovDeg = glm::degrees(cam->yfov);
+    out.nearPlane = m.nearPlane;
+    out.farPlane = m.farPlane;
+    return out;
 }
 
 }  // namespace pbr

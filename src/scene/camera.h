@@ -2,6 +2,7 @@
 #pragma once
 
 #include <glm/glm.hpp>
+#include <optional>
 
 #include "scene/loaded_scene.h"
 
@@ -18,5 +19,11 @@ struct CameraMatrices {
 // The camera for `scene` at `aspect` (width / height): explicit look-at, a glTF camera, or the
 // automatic framing described in docs/scene-format.md.
 CameraMatrices computeCamera(const LoadedScene& scene, float aspect);
+
+// The same camera as an explicit look-at description (position, target, up, fov; near/far as
+// the scene gives them, or the glTF camera's): what --dump-scene writes, so a framing can be
+// copied and one thing changed. nullopt for an orthographic glTF camera, which look-at cannot
+// express. Throws what computeCamera throws.
+std::optional<CameraDesc> resolvedLookAt(const LoadedScene& scene, float aspect);
 
 }  // namespace pbr

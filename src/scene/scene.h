@@ -89,6 +89,10 @@ struct CameraDesc {
     glm::vec3 up{0.0f, 1.0f, 0.0f};
     float fovDeg = 45.0f;  // vertical
     float nearPlane = 0.0f, farPlane = 0.0f;  // 0 = derived from the scene bounds
+    // Auto mode: how close the framing is. `fill` scales the bounding sphere's size in the frame
+    // (1 = it touches the frame's shorter side; unset = a 5% margin, about 0.952); `distance`
+    // fixes the distance from the target, so fov zooms like a lens. At most one of them.
+    std::optional<float> fill, distance;
     // Gltf mode: camera of models[model] by name or index.
     int model = 0;
     std::optional<std::string> gltfName;

@@ -126,6 +126,8 @@ json cameraToJson(const CameraDesc& c) {
     json j = {{"fov", num(c.fovDeg)}, {"near", num(c.nearPlane)}, {"far", num(c.farPlane)}};
     if (c.mode == CameraMode::LookAt)
         j["position"] = vec(c.position), j["target"] = vec(c.target), j["up"] = vec(c.up);
+    if (c.mode == CameraMode::Auto && c.fill) j["fill"] = num(*c.fill);
+    if (c.mode == CameraMode::Auto && c.distance) j["distance"] = num(*c.distance);
     return j;
 }
 

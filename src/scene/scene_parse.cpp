@@ -16,8 +16,8 @@ constexpr int kFormatVersion = 1;
 const std::vector<std::string> kTopKeys = {"version", "description", "models",      "lights",
                                            "environment", "ambient", "gltfLights", "camera",
                                            "render",  "output"};
-const std::vector<std::string> kCameraKeys = {"position", "target", "up",   "fov",
-                                              "near",     "far",    "gltf", "model"};
+const std::vector<std::string> kCameraKeys = {"position", "target", "up",    "fov",  "near",
+                                              "far",      "gltf",   "model", "fill", "distance"};
 const std::vector<std::string> kRenderKeys = {"width", "height",   "msaa",    "ibl",  "samples",
                                               "iblDiffuse", "prefilterSamples", "exposure", "tonemap", "view",
                                               "background"};
@@ -25,7 +25,7 @@ const std::vector<std::string> kRenderKeys = {"width", "height",   "msaa",    "i
 void parseGltfCamera(ObjectReader& r, CameraDesc& c, const std::vector<ModelDesc>& models) {
     Diagnostics& d = r.diag;
     c.mode = CameraMode::Gltf;
-    for (const char* key : {"position", "target", "up", "fov", "near", "far"})
+    for (const char* key : {"position", "target", "up", "fov", "near", "far", "fill", "distance"})
         if (r.get(key)) d.error(r.at(key), "'" + std::string(key) + "' cannot be combined with 'gltf' "
                                            "(the glTF camera defines it)");
     const json& g = *r.get("gltf");
@@ -94,6 +94,15 @@ CameraDesc parseCamera(ParseContext& ctx, const json& v, const std::string& ptr,
         else if (glm::length(glm::cross(glm::normalize(view), glm::normalize(c.up))) < 1e-4f)
             d.error(r.get("up") ? r.at("up") : r.ptr, "up is parallel to the viewing direction");
     }
+    for (const char* key : {"fill", "distance"})
+        if (lookAt && r.get(key))
+            d.error(r.at(key), "'" + std::string(key) +
+                                   "' is for the automatic camera; a look-at camera "
+                                   "has its own position");
+    if (r.get("fill") && r.get("distance"))
+        d.error(r.at("distance"), "give 'fill' or 'distance', not both");
+    r.number("fill", c.fill, kPositive);
+    r.number("distance", c.distance, kPositive);
     r.number("fov", c.fovDeg, Range{0.0, 180.0, true, true});
     r.number("near", c.nearPlane, kNonNegative);
     r.number("far", c.farPlane, kNonNegative);

@@ -3,6 +3,7 @@
 #include <cctype>
 
 #include "core/json_text.h"
+#include "core/shell_quote.h"
 #include "scene/scene_diagnostics.h"
 #include "scene/scene_json.h"
 #include "scene/scene_parse_parts.h"
@@ -201,18 +202,6 @@ void applyOne(json& doc, std::string_view assignment, const std::string& origin,
     }
 }
 
-std::string shellWord(std::string_view text) {
-    const bool plain =
-        !text.empty() &&
-        text.find_first_not_of(
-            "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789._/:=+,-") ==
-            std::string_view::npos;
-    if (plain) return std::string(text);
-    std::string quoted = "'";
-    for (char c : text) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return quoted + "'";
-}
-
 }  // namespace
 
 std::string setOrigin(size_t index, std::string_view assignment) {
@@ -220,7 +209,7 @@ std::string setOrigin(size_t index, std::string_view assignment) {
 }
 
 std::string flagOrigin(const FlagOverride& flag) {
-    return flag.flag + " " + shellWord(flag.value);
+    return flag.flag + " " + shellQuote(flag.value);
 }
 
 std::optional<std::string> applySetOverride(json& doc, std::string_view assignment,

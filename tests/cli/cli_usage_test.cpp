@@ -75,15 +75,6 @@ TEST(CliUsage, UnknownOutputExtensionIsRejectedBeforeRendering) {
     EXPECT_TRUE(std::filesystem::is_empty(dir)) << "nothing may be written when an output is bad";
 }
 
-TEST(CliUsage, UnwritableOutputLeavesNoFileBehind) {
-    const auto dir = freshTempDir("unwritable");
-    const RunResult r = runPbrender("render -o '" + (dir / "good.png").string() + "' -o '" +
-                                    (dir / "missing" / "b.exr").string() + "'");
-    EXPECT_EQ(r.exitCode, 2);
-    EXPECT_TRUE(contains(r.err, "does not exist")) << r.err;
-    EXPECT_TRUE(std::filesystem::is_empty(dir));
-}
-
 TEST(CliUsage, NoOutputIsAnError) {
     const RunResult r = runPbrender("render");
     EXPECT_EQ(r.exitCode, 2);

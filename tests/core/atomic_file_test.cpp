@@ -1,6 +1,7 @@
 #include "core/atomic_file.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <fstream>
 
@@ -50,16 +51,39 @@ TEST(AtomicFile, FailedWriteLeavesNothingAndKeepsOldContent) {
     EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator{}), 1);
 }
 
-TEST(AtomicFile, CheckWritableRejectsMissingFolderAndFolders) {
+TEST(AtomicFile, CheckWritableAcceptsMissingFoldersAndRejectsFilesAndFolders) {
     const fs::path dir = freshDir("check");
     EXPECT_NO_THROW(pbr::checkWritable(dir / "x.png"));
-    try {
-        pbr::checkWritable(dir / "missing" / "x.png");
-        FAIL() << "expected InputError";
-    } catch (const pbr::InputError& e) {
-        EXPECT_NE(std::string(e.what()).find("does not exist"), std::string::npos) << e.what();
+    EXPECT_NO_THROW(pbr::checkWritable(dir / "missing" / "deeper" / "x.png"));
+    EXPECT_FALSE(fs::exists(dir / "missing")) << "checking creates nothing";
+    std::ofstream(dir / "plain.txt") << "x";
+    for (const fs::path& bad : {dir / "plain.txt" / "x.png", dir / "plain.txt" / "sub" / "x.png"}) {
+        try {
+            pbr::checkWritable(bad);
+            FAIL() << "expected InputError for " << bad;
+        } catch (const pbr::InputError& e) {
+            EXPECT_NE(std::string(e.what()).find("'" + (dir / "plain.txt").string() +
+                                                 "' is a file, not a folder"),
+                      std::string::npos)
+                << e.what();
+        }
     }
     EXPECT_THROW(pbr::checkWritable(dir), pbr::InputError);
+}
+
+TEST(AtomicFile, CheckWritableRejectsAReadOnlyAncestor) {
+    if (::geteuid() == 0) GTEST_SKIP() << "root may write into read-only folders";
+    const fs::path dir = freshDir("readonly");
+    fs::permissions(dir, fs::perms::owner_read | fs::perms::owner_exec);
+    EXPECT_THROW(pbr::checkWritable(dir / "a" / "x.png"), pbr::InputError);
+    fs::permissions(dir, fs::perms::owner_all);
+}
+
+TEST(AtomicFile, WriteCreatesMissingFolders) {
+    const fs::path dir = freshDir("mkdir");
+    const fs::path target = dir / "a" / "b" / "c.txt";
+    pbr::writeAtomically(target, [](const fs::path& temp) { std::ofstream(temp) << "new"; });
+    EXPECT_EQ(slurp(target), "new");
 }
 
 }  // namespace

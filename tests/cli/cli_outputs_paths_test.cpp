@@ -1,0 +1,135 @@
+// Output handling through the executable: folders created, parents that are files, every output
+// checked before rendering, provenance in the metadata, warnings for flags that change nothing.
+#include <OpenImageIO/imageio.h>
+#include <gtest/gtest.h>
+
+#include "cli/run_pbrender.h"
+#include "image/image_io.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+bool contains(const std::string& s, const std::string& part) {
+    return s.find(part) != std::string::npos;
+}
+
+const std::string kSmall = "render --width 16 --height 16 --msaa 1 ";
+
+std::string quoted(const fs::path& p) {
+    return "'" + p.string() + "'";
+}
+
+std::string metadata(const fs::path& image, const std::string& key) {
+    auto in = OIIO::ImageInput::open(image.string());
+    return in ? in->spec().get_string_attribute(key) : "";
+}
+
+TEST(CliOutputPaths, MissingOutputFoldersAreCreated) {
+    const auto dir = freshTempDir("mkdirs");
+    const fs::path png = dir / "a" / "b" / "c.png", stats = dir / "s" / "stats.json";
+    const RunResult r = runPbrender(kSmall + "-o " + quoted(png) + " --stats " + quoted(stats));
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_TRUE(fs::is_regular_file(png));
+    EXPECT_TRUE(fs::is_regular_file(stats));
+}
+
+TEST(CliOutputPaths, ParentThatIsAFileIsNamedAndNothingIsWritten) {
+    const auto dir = freshTempDir("parentfile");
+    std::ofstream(dir / "out") << "a file";
+    for (const char* bad : {"out/a.exr", "out/sub/a.exr"}) {
+        const RunResult r = runPbrender(kSmall + "-o " + quoted(dir / "good" / "a.png") + " -o " +
+                                        quoted(dir / bad));
+        EXPECT_EQ(r.exitCode, 2) << r.err;
+        EXPECT_TRUE(contains(r.err, "'" + (dir / "out").string() + "' is a file, not a folder"))
+            << r.err;
+        EXPECT_FALSE(contains(r.err, "does not exist")) << r.err;
+        EXPECT_FALSE(fs::exists(dir / "good")) << "every output is checked before rendering";
+    }
+    const RunResult stats = runPbrender(kSmall + "-o " + quoted(dir / "a.png") + " --stats " +
+                                        quoted(dir / "out" / "s.json"));
+    EXPECT_EQ(stats.exitCode, 2);
+    EXPECT_FALSE(fs::exists(dir / "a.png"));
+}
+
+TEST(CliOutputPaths, ExposureAndTonemapWithOnlyExrOutputsWarn) {
+    const auto dir = freshTempDir("exrwarn");
+    const RunResult exrOnly =
+        runPbrender(kSmall + "--exposure 1.5 --tonemap aces -o " + quoted(dir / "a.exr"));
+    ASSERT_EQ(exrOnly.exitCode, 0) << exrOnly.err;
+    EXPECT_TRUE(contains(
+        exrOnly.err, "warning: --exposure 1.5, --tonemap aces have no effect: every output is EXR"))
+        << exrOnly.err;
+    const RunResult viaSet =
+        runPbrender(kSmall + "--set render.tonemap=none -o " + quoted(dir / "b.exr"));
+    EXPECT_TRUE(contains(viaSet.err, "--set 1 'render.tonemap=none' has no effect")) << viaSet.err;
+    const RunResult withPng = runPbrender(kSmall + "--exposure 1.5 -o " + quoted(dir / "c.exr") +
+                                          " -o " + quoted(dir / "c.png"));
+    EXPECT_FALSE(contains(withPng.err, "warning")) << withPng.err;
+    const RunResult none = runPbrender(kSmall + "-o " + quoted(dir / "d.exr"));
+    EXPECT_FALSE(contains(none.err, "warning")) << none.err;
+}
+
+TEST(CliOutputPaths, MetadataReproducesTheImage) {
+    const auto dir = freshTempDir("provenance");
+    const fs::path first = dir / "first.exr";
+    const RunResult r = runPbrender(
+        kSmall + "--set environment.type=sky --set 'camera.fov=30' --ibl off --aov normal -o " +
+            quoted(first),
+        "");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const std::string command = metadata(first, "pbrender:command");
+    EXPECT_EQ(command,
+              "pbrender render --set environment.type=sky --set camera.fov=30 --width 16 --height "
+              "16 --msaa 1 "
+              "--ibl off --aov normal");
+    EXPECT_EQ(
+        metadata(first, "pbrender:sets"),
+        R"(["environment.type=sky","camera.fov=30","render.width=16","render.height=16","render.msaa=1","render.ibl=\"off\""])");
+    EXPECT_FALSE(metadata(first, "pbrender:commit").empty());
+    // Run the recorded command (with a new output): the same pixels.
+    const fs::path second = dir / "second.exr";
+    const RunResult again =
+        runPbrender(command.substr(std::string("pbrender ").size()) + " -o " + quoted(second));
+    ASSERT_EQ(again.exitCode, 0) << again.err;
+    EXPECT_EQ(pbr::readImage(first).pixels, pbr::readImage(second).pixels);
+}
+
+TEST(CliOutputPaths, VersionNamesCommitAndBuildType) {
+    const RunResult r = runPbrender("--version");
+    ASSERT_EQ(r.exitCode, 0);
+    EXPECT_TRUE(contains(r.out, "build)")) << r.out;
+    EXPECT_TRUE(contains(r.out, std::string(PBR_BUILD_TYPE) + " build")) << r.out;
+    std::string head;  // the checkout's commit, computed here by git itself
+    if (FILE* git =
+            ::popen("git -C '" PBR_SOURCE_DIR "' rev-parse --short=12 HEAD 2>/dev/null", "r")) {
+        char buf[64] = {};
+        if (std::fgets(buf, sizeof buf, git)) head = std::string(buf).substr(0, 12);
+        ::pclose(git);
+    }
+    if (head.size() == 12)
+        EXPECT_TRUE(contains(r.out, "(commit " + head)) << r.out << " vs " << head;
+    else
+        EXPECT_TRUE(contains(r.out, "(commit unknown")) << r.out;
+}
+
+TEST(CliOutputPaths, VerbosePrintsResolvedPathsAndTimings) {
+    const auto dir = freshTempDir("verbose");
+    const RunResult quiet = runPbrender(kSmall + "-o " + quoted(dir / "a.png"));
+    const RunResult verbose = runPbrender("-v " + kSmall + "-o " + quoted(dir / "a.png"));
+    ASSERT_EQ(verbose.exitCode, 0) << verbose.err;
+    for (const std::string& line :
+         {std::string("scene: built-in default scene"), std::string("(asset root)"),
+          std::string("model 0: builtin sphere-grid"), std::string("IBL cache: "),
+          "output: " + (dir / "a.png").string(), std::string("device: llvmpipe"),
+          std::string("  render "), std::string("  total "), std::string("peak memory")}) {
+        EXPECT_TRUE(contains(verbose.err, line)) << line << "\n" << verbose.err;
+        EXPECT_FALSE(contains(quiet.err, line)) << line;
+    }
+    EXPECT_TRUE(verbose.out.empty());
+    // -v after the subcommand works too.
+    EXPECT_TRUE(
+        contains(runPbrender(kSmall + "-v -o " + quoted(dir / "b.png")).err, "model 0: builtin"));
+}
+
+}  // namespace
