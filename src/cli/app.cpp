@@ -53,7 +53,8 @@ int runApp(int argc, const char* const* argv) {
     app.add_flag("-v,--verbose", verbose, "Print more detail (timings, resolved paths)");
 
     std::vector<Command> commands = {registerRenderCommand(app), registerInfoCommand(app),
-                                     registerCompareCommand(app), registerValidateCommand(app)};
+                                     registerCompareCommand(app), registerValidateCommand(app),
+                                     registerCacheCommand(app)};
     if (argc <= 1) {  // bare `pbrender`: the overview, not an error
         std::printf("%s", app.help().c_str());
         return kExitOk;

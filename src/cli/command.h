@@ -17,5 +17,6 @@ Command registerRenderCommand(CLI::App& parent);
 Command registerInfoCommand(CLI::App& parent);
 Command registerCompareCommand(CLI::App& parent);
 Command registerValidateCommand(CLI::App& parent);
+Command registerCacheCommand(CLI::App& parent);
 
 }  // namespace pbr::cli

@@ -1,4 +1,5 @@
-// `pbrender info`: Vulkan devices, the one that would be used, and library versions.
+// `pbrender info`: Vulkan devices, the one that would be used, library versions, and the paths
+// pbrender reads from (asset root, search path) and writes to (the IBL cache).
 #include <OpenImageIO/oiioversion.h>
 
 #include <cstdio>
@@ -6,14 +7,20 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/command.h"
+#include "core/byte_size.h"
 #include "core/error.h"
+#include "core/json_text.h"
 #include "core/version.h"
+#include "environment/ibl_cache.h"
 #include "gpu/device_info.h"
+#include "scene/scene_paths.h"
 
 namespace pbr::cli {
 
 Command registerInfoCommand(CLI::App& parent) {
-    auto* sub = parent.add_subcommand("info", "List Vulkan devices, the one pbrender would use, and library versions");
+    auto* sub = parent.add_subcommand("info",
+                                      "List Vulkan devices, the one pbrender would use, library "
+                                      "versions, asset root, search path and cache");
     auto device = std::make_shared<std::string>();
     auto json = std::make_shared<bool>(false);
     sub->add_option("--device", *device, "Show which device this INDEX or NAME-SUBSTRING selects");
@@ -39,8 +46,22 @@ Command registerInfoCommand(CLI::App& parent) {
                                       {"selected", d.index == chosen}, {"msaa", d.msaaSampleCounts},
                                       {"maxImageDimension2D", d.maxImageDimension2D}});
         }
+        const IblCache cache(defaultCacheDir());
+        const std::uintmax_t cacheBytes = cache.totalBytes();
+        nlohmann::json searchPath = nlohmann::json::array();
+        for (const auto& p : environmentSearchPath())
+            searchPath.push_back(absoluteNormal(p).string());
+        doc["paths"] = {
+            {"assetRoot", assetRoot().string()},
+            {"assetRootFrom", assetRootFromEnvironment() ? "PBRENDER_ASSET_ROOT" : "built in"},
+            {"assetRootExists", std::filesystem::is_directory(assetRoot())},
+            {"searchPath", searchPath},
+            {"cacheDir", cache.dir().string()},
+            {"cacheBytes", cacheBytes},
+            {"cacheEntries", cache.entries().size()},
+            {"cacheLimitBytes", IblCache::sizeLimit()}};
         if (*json) {
-            std::printf("%s\n", doc.dump(2).c_str());
+            std::printf("%s\n", dumpJson(doc, 2).c_str());
             return int(kExitOk);
         }
         std::printf("pbrender %s\n\nVulkan devices:\n", std::string(version()).c_str());
@@ -56,6 +77,18 @@ Command registerInfoCommand(CLI::App& parent) {
                      device->empty() ? " by default: a GPU if present, else lavapipe" : "");
         for (const auto& [name, value] : doc["libraries"].items())
             std::printf("  %-15s %s\n", name.c_str(), value.get<std::string>().c_str());
+        std::printf("\nPaths:\n  asset root      %s (%s%s)\n", assetRoot().string().c_str(),
+                    assetRootFromEnvironment() ? "from PBRENDER_ASSET_ROOT"
+                                               : "built in; set PBRENDER_ASSET_ROOT to change it",
+                    std::filesystem::is_directory(assetRoot()) ? "" : "; missing");
+        std::string entries;
+        for (const auto& p : searchPath)
+            entries += (entries.empty() ? "" : ":") + p.get<std::string>();
+        std::printf("  search path     %s\n",
+                    entries.empty() ? "(PBRENDER_SEARCH_PATH unset)" : entries.c_str());
+        std::printf("  IBL cache       %s, %s in %zu entries (see 'pbrender cache')\n",
+                    cache.dir().string().c_str(), formatBytes(cacheBytes).c_str(),
+                    cache.entries().size());
         return int(kExitOk);
     }};
 }

@@ -268,7 +268,10 @@ std::optional<IblData> IblCache::load(const std::string& key) const {
     std::error_code ec;
     if (!fs::is_regular_file(file, ec)) return std::nullopt;
     try {
-        return readEntry(file, key);
+        IblData data = readEntry(file, key);
+        fs::last_write_time(file, fs::file_time_type::clock::now(),
+                            ec);  // for trim(): recently used
+        return data;
     } catch (const BadEntry& bad) {
         std::string message = file.string() + ": unusable IBL cache entry (" + bad.reason + "); ";
         if (fs::remove(file, ec))
@@ -312,7 +315,9 @@ void IblCache::store(const std::string& key, const IblData& data) const {
     } catch (const std::exception& e) {
         log::warn(file.string() + ": cannot write IBL cache entry (" + e.what() +
                   "); continuing without caching");
+        return;
     }
+    trim(sizeLimit(), key);
 }
 
 }  // namespace pbr

@@ -3,9 +3,11 @@
 // checksum) before use; a bad entry is reported, removed and treated as a miss.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "environment/content_hash.h"
 #include "environment/cubemap.h"
@@ -55,6 +57,24 @@ class IblCache {
     // Writes the entry atomically (core/atomic_file.h). Failing to write (read-only folder, full
     // disk) is a log::warn, not an error: the render goes on without caching.
     void store(const std::string& key, const IblData& data) const;
+
+    // Managing the folder (ibl_cache_folder.cpp, `pbrender cache`). Only files named like
+    // entries are touched, never anything else in the folder.
+    struct Entry {
+        std::filesystem::path file;
+        std::uintmax_t bytes = 0;
+        std::filesystem::file_time_type lastUsed;  // modification time; a hit refreshes it
+    };
+    std::vector<Entry> entries() const;  // most recently used first
+    std::uintmax_t totalBytes() const;
+    // Removes every entry (and temporaries abandoned by killed writers); returns the bytes freed.
+    std::uintmax_t clear() const;
+    // Removes least recently used entries until at most maxBytes remain (0 = no limit), never
+    // the entry of `keepKey`; returns the bytes freed.
+    std::uintmax_t trim(std::uintmax_t maxBytes, const std::string& keepKey = {}) const;
+    // The size cap store() keeps: $PBRENDER_CACHE_MAX_SIZE ("500M", "2G"; "0" = no limit),
+    // default 2 GiB. A value that is not a size is a warning and the default.
+    static std::uintmax_t sizeLimit();
 
   private:
     std::filesystem::path dir_;

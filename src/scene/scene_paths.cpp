@@ -46,10 +46,18 @@ fs::path absoluteNormal(const fs::path& p) {
     return abs.lexically_normal();
 }
 
-fs::path assetRoot() {
+bool assetRootFromEnvironment() {
     const char* env = std::getenv("PBRENDER_ASSET_ROOT");
-    if (env && *env) return absoluteNormal(env);
+    return env && *env;
+}
+
+fs::path assetRoot() {
+    if (assetRootFromEnvironment()) return absoluteNormal(std::getenv("PBRENDER_ASSET_ROOT"));
     return absoluteNormal(PBRENDER_DEFAULT_ASSET_ROOT);
+}
+
+std::vector<fs::path> environmentSearchPath() {
+    return splitColonList(std::getenv("PBRENDER_SEARCH_PATH"));
 }
 
 std::vector<SearchRoot> searchRoots(const fs::path& sourceFile, const SceneLoadOptions& options) {
@@ -57,7 +65,7 @@ std::vector<SearchRoot> searchRoots(const fs::path& sourceFile, const SceneLoadO
     if (sourceFile.empty()) roots.push_back({absoluteNormal(fs::current_path()), "current folder"});
     else roots.push_back({absoluteNormal(sourceFile).parent_path(), "scene folder"});
     for (const fs::path& p : options.searchPaths) roots.push_back({absoluteNormal(p), "--search-path"});
-    for (const fs::path& p : splitColonList(std::getenv("PBRENDER_SEARCH_PATH")))
+    for (const fs::path& p : environmentSearchPath())
         roots.push_back({absoluteNormal(p), "PBRENDER_SEARCH_PATH"});
     roots.push_back({assetRoot(), "asset root"});
     return roots;
@@ -87,6 +95,10 @@ std::string notFoundMessage(const std::string& given, PathKind kind, const Resol
     std::string msg = std::string(kind == PathKind::File ? "file" : "folder") + " '" + given +
                       "' not found; looked in: ";
     for (size_t i = 0; i < r.lookedIn.size(); ++i) msg += (i ? ", " : "") + r.lookedIn[i];
+    if (!r.lookedIn.empty() && r.lookedIn.back().ends_with("(asset root)"))
+        msg += std::string(" (the asset root is $PBRENDER_ASSET_ROOT, ") +
+               (assetRootFromEnvironment() ? "set now" : "unset now, so the one built in is used") +
+               "; more folders: --search-path, $PBRENDER_SEARCH_PATH)";
     return msg;
 }
 

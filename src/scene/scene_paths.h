@@ -22,6 +22,10 @@ std::vector<SearchRoot> searchRoots(const std::filesystem::path& sourceFile,
 
 // PBRENDER_ASSET_ROOT if set and non-empty, else the compiled-in PBRENDER_DEFAULT_ASSET_ROOT.
 std::filesystem::path assetRoot();
+bool assetRootFromEnvironment();  // PBRENDER_ASSET_ROOT is set (and not empty)
+
+// The entries of PBRENDER_SEARCH_PATH (colon-separated), in order.
+std::vector<std::filesystem::path> environmentSearchPath();
 
 enum class PathKind { File, Directory };
 
@@ -33,7 +37,8 @@ struct ResolvedPath {
 ResolvedPath resolvePath(const std::vector<SearchRoot>& roots, const std::string& given,
                          PathKind kind);
 
-// "file 'x' not found; looked in: a (scene folder), b (asset root)".
+// "file 'x' not found; looked in: a (scene folder), b (asset root) (the asset root is
+// $PBRENDER_ASSET_ROOT, ...)": which variable moves the asset root is said whenever it was tried.
 std::string notFoundMessage(const std::string& given, PathKind kind, const ResolvedPath& r);
 
 // The six faces of a cube map folder in +X −X +Y −Y +Z −Z order: image files whose stem (or one
