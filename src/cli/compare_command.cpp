@@ -1,4 +1,5 @@
 // `pbrender compare REFERENCE CANDIDATE [options]`: CLI11 flags onto pbr::compare::CompareArgs.
+// REFERENCE and CANDIDATE are two images, two folders or two frame sequences.
 #include <iostream>
 #include <memory>
 
@@ -18,20 +19,37 @@ void takeIfGiven(const CLI::Option* opt, const T& value, std::optional<T>& dst) 
 }  // namespace
 
 Command registerCompareCommand(CLI::App& parent) {
-    CLI::App* app = parent.add_subcommand(
-        "compare", "Compare a candidate image against a reference (exit 0 pass, 1 fail, 2 error)");
+    CLI::App* app = parent.add_subcommand("compare",
+                                          "Compare candidate images against references: two files, "
+                                          "two folders or two frame sequences "
+                                          "(exit 0 pass, 1 fail, 2 error, 3 warn)");
+    app->footer(
+        "Folders are matched by relative path, sequences (frames/####.png or %04d) by frame "
+        "number; one report covers "
+        "every pair, a missing counterpart is an error case.\n"
+        "Exit codes: 0 every comparison passed; 1 one failed; 2 bad input or an image that could "
+        "not be compared "
+        "(the JUnit/JSON/HTML reports are still written, with an error case); 3 all passed but one "
+        "is over a "
+        "--warn-* threshold (warn).\n"
+        "Order everywhere: reference first, then candidate. See docs/compare.md.");
     struct Values {
         compare::CompareArgs args;
-        float threshold = 0, relative = 0, ppd = 67;
+        float threshold = 0, relative = 0, ppd = 67, warnThreshold = 0, diffScale = 1;
         double fraction = 0, flipMean = 0, flipP95 = 0, flipP99 = 0;
+        double warnFraction = 0, warnFlipMean = 0, warnFlipP95 = 0, warnFlipP99 = 0;
         int shift = 0;
         bool anyOf = false, allOf = false;
-        std::string tolerance, mask, diff, report, junit;
+        std::string tolerance, mask, diff, diffAbs, report, junit;
     };
     auto v = std::make_shared<Values>();
-    app->add_option("REFERENCE", v->args.reference, "Reference image (EXR, HDR, PNG, JPG)")
+    app->add_option("REFERENCE", v->args.reference,
+                    "Reference image (EXR, HDR, PNG, JPG), folder of images, or frame sequence "
+                    "(ref/####.exr)")
         ->required();
-    app->add_option("CANDIDATE", v->args.candidate, "Candidate image, same size and channels")
+    app->add_option(
+           "CANDIDATE", v->args.candidate,
+           "Candidate of the same kind: image (same size and channels), folder or sequence")
         ->required();
     auto* threshold =
         app->add_option("--threshold", v->threshold,
@@ -63,10 +81,38 @@ Command registerCompareCommand(CLI::App& parent) {
     auto* maskAlpha = app->add_flag("--mask-alpha", v->args.maskAlpha,
                                     "Ignore pixels whose reference alpha is 0");
     mask->excludes(maskAlpha);
-    auto* diff = app->add_option("--diff", v->diff, "Write the FLIP heat map as PNG");
-    auto* report = app->add_option("--report", v->report, "Write a self-contained HTML report");
-    auto* junit = app->add_option("--junit", v->junit, "Write a JUnit XML result");
-    app->add_flag("--json", v->args.json, "Print metrics and verdict as JSON on stdout");
+    auto* warnThreshold =
+        app->add_option("--warn-threshold", v->warnThreshold,
+                        "Warn (exit 3) when more than --warn-fraction of pixels differ by more");
+    auto* warnFraction =
+        app->add_option("--warn-fraction", v->warnFraction,
+                        "Fraction of pixels (0-1) allowed over --warn-threshold before a warning");
+    auto* warnFlipMean =
+        app->add_option("--warn-flip-mean", v->warnFlipMean, "Warn above this mean FLIP error");
+    auto* warnFlipP95 =
+        app->add_option("--warn-flip-p95", v->warnFlipP95, "Warn above this 95th percentile FLIP");
+    auto* warnFlipP99 =
+        app->add_option("--warn-flip-p99", v->warnFlipP99, "Warn above this 99th percentile FLIP");
+    auto* diff = app->add_option("--diff", v->diff,
+                                 "Write the FLIP heat map as PNG (a folder of them for folders)");
+    auto* diffAbs = app->add_option(
+        "--diff-abs", v->diffAbs,
+        "Write |reference - candidate| x --diff-scale as PNG (a folder for folders)");
+    auto* diffScale =
+        app->add_option("--diff-scale", v->diffScale,
+                        "Scale of --diff-abs (default: the largest difference becomes white)");
+    auto* report =
+        app->add_option("--report", v->report, "Write a self-contained HTML report of every pair");
+    auto* junit =
+        app->add_option("--junit", v->junit, "Write a JUnit XML result, one test case per pair");
+    app->add_option("--name", v->args.name,
+                    "JUnit test case name (default: the candidate's file name; for folders a "
+                    "prefix of the relative names)");
+    app->add_option(
+        "--suite", v->args.suite,
+        "JUnit suite and class name (default: 'pbrender compare', class 'pbrender.compare')");
+    app->add_flag("--json", v->args.json,
+                  "Print metrics and verdict as JSON on stdout (also for errors)");
 
     auto run = [=]() -> int {
         compare::CompareArgs args = v->args;
@@ -79,6 +125,13 @@ Command registerCompareCommand(CLI::App& parent) {
         takeIfGiven(flipP99, v->flipP99, t.flipP99);
         takeIfGiven(ppd, v->ppd, t.pixelsPerDegree);
         takeIfGiven(shift, v->shift, t.shiftRadius);
+        compare::Tolerance& w = args.warnFlags;
+        takeIfGiven(warnThreshold, v->warnThreshold, w.threshold);
+        takeIfGiven(warnFraction, v->warnFraction, w.failFraction);
+        takeIfGiven(warnFlipMean, v->warnFlipMean, w.flipMean);
+        takeIfGiven(warnFlipP95, v->warnFlipP95, w.flipP95);
+        takeIfGiven(warnFlipP99, v->warnFlipP99, w.flipP99);
+        takeIfGiven(diffScale, v->diffScale, args.diffScale);
         if (v->anyOf) t.combine = compare::Combine::AnyOf;
         if (v->allOf) t.combine = compare::Combine::AllOf;
         auto path = [](const CLI::Option* opt, const std::string& value,
@@ -88,6 +141,7 @@ Command registerCompareCommand(CLI::App& parent) {
         path(tolerance, v->tolerance, args.toleranceFile);
         path(mask, v->mask, args.mask);
         path(diff, v->diff, args.diffPng);
+        path(diffAbs, v->diffAbs, args.diffAbsPng);
         path(report, v->report, args.reportHtml);
         path(junit, v->junit, args.junitXml);
         return compare::runCompare(args, std::cout, std::cerr);

@@ -2,6 +2,8 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "core/error.h"
@@ -99,6 +101,18 @@ CompareInputs loadCompareInputs(const fs::path& reference, const fs::path& candi
     in.candidate = readImage(candidate);
     const FileLayout ref = probe(reference), cand = probe(candidate);
     checkComparable(in);  // sizes first: the more fundamental mismatch
+    if (ref.channels > 0 && cand.channels > 0 && ref.floatingPoint != cand.floatingPoint) {
+        auto kind = [](const fs::path& p, const FileLayout& l) {
+            return "'" + p.string() + "' is " +
+                   (l.floatingPoint ? "scene-referred (floating point: linear radiance, as in EXR)"
+                                    : "display-referred (8/16-bit: tone-mapped sRGB, as in PNG)");
+        };
+        throw InputError(candidate.string(),
+                         "cannot compare these: the reference " + kind(reference, ref) +
+                             " but the candidate " + kind(candidate, cand) +
+                             "; compare EXR with EXR and PNG with PNG "
+                             "(pbrender render -o x.exr -o x.png writes both from one render)");
+    }
     if (ref.channels != cand.channels)
         throw InputError(candidate.string(), "has " + layoutName(cand.channels) +
                                                  " but the reference '" + reference.string() +
@@ -123,7 +137,8 @@ CompareInputs makeCompareInputs(Image reference, Image candidate, bool hdr,
     return in;
 }
 
-CompareResult compareImages(const CompareInputs& in, const Tolerance& tolerance) {
+CompareResult compareImages(const CompareInputs& in, const Tolerance& tolerance,
+                            const Tolerance& warn) {
     CompareResult r;
     r.pixels = computePixelMetrics(in.reference, in.candidate, in.mask, pixelOptions(tolerance));
     const FlipOptions flipOptions{
@@ -132,7 +147,54 @@ CompareResult compareImages(const CompareInputs& in, const Tolerance& tolerance)
                     : ldrFlip(in.reference, in.candidate, flipOptions);
     r.flipStats = poolFlip(r.flip, in.mask);
     r.verdict = judge(tolerance, r.pixels, r.flipStats);
+    if (hasWarnChecks(warn)) {
+        const Tolerance w = warnTolerance(warn, tolerance);
+        const bool samePixelCheck =
+            pixelOptions(w).threshold == r.pixels.options.threshold &&
+            pixelOptions(w).relativeThreshold == r.pixels.options.relativeThreshold;
+        const PixelMetrics pixels = samePixelCheck ? r.pixels
+                                                   : computePixelMetrics(in.reference, in.candidate,
+                                                                         in.mask, pixelOptions(w));
+        r.warn = judge(w, pixels, r.flipStats);
+    }
     return r;
+}
+
+Status CompareResult::status() const {
+    if (!verdict.pass) return Status::Fail;
+    return warn && !warn->pass ? Status::Warn : Status::Pass;
+}
+
+std::string_view toString(Status s) {
+    switch (s) {
+        case Status::Pass:
+            return "pass";
+        case Status::Warn:
+            return "warn";
+        case Status::Fail:
+            return "fail";
+        case Status::Error:
+            return "error";
+    }
+    return "?";
+}
+
+float autoDifferenceScale(const PixelMetrics& pixels) {
+    return pixels.maxAbs > 0.0 ? float(1.0 / pixels.maxAbs) : 1.0f;
+}
+
+Image absDifferenceImage(const CompareInputs& in, float scale) {
+    Image out(in.reference.width, in.reference.height, 4);
+    for (size_t i = 0; i < in.reference.pixelCount(); ++i) {
+        const bool compared = in.mask.empty() || in.mask[i];
+        for (int c = 0; c < 3; ++c) {
+            const float d =
+                std::abs(in.reference.pixels[i * 4 + c] - in.candidate.pixels[i * 4 + c]) * scale;
+            out.pixels[i * 4 + c] = compared && std::isfinite(d) ? std::clamp(d, 0.0f, 1.0f) : 0.0f;
+        }
+        out.pixels[i * 4 + 3] = 1.0f;
+    }
+    return out;
 }
 
 Image displayImage(const Image& linear, bool hdr) {

@@ -6,30 +6,47 @@
 namespace pbr::compare {
 namespace {
 
-nlohmann::json finite(double v) {
-    return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
+using ordered = nlohmann::ordered_json;
+
+ordered finite(double v) {
+    return std::isfinite(v) ? ordered(v) : ordered();
 }
 
 template <class T>
-nlohmann::json optionalJson(const std::optional<T>& v) {
-    return v ? nlohmann::json(*v) : nlohmann::json();
+ordered optionalJson(const std::optional<T>& v) {
+    return v ? ordered(*v) : ordered();
+}
+
+ordered checksJson(const Verdict& v) {
+    ordered checks = ordered::array();
+    for (const CheckOutcome& c : v.checks)
+        checks.push_back({{"name", c.name}, {"pass", c.pass}, {"detail", c.detail}});
+    return checks;
 }
 
 }  // namespace
 
-nlohmann::json toJson(const CompareInputs& in, const CompareResult& r, const Tolerance& t) {
+ordered errorJson(const std::string& name, const std::filesystem::path& reference,
+                  const std::filesystem::path& candidate, const std::string& message) {
+    return {{"name", name},
+            {"reference", reference.string()},
+            {"candidate", candidate.string()},
+            {"status", "error"},
+            {"pass", false},
+            {"error", message}};
+}
+
+ordered toJson(const CompareInputs& in, const CompareResult& r, const Tolerance& t) {
     const PixelMetrics& p = r.pixels;
-    nlohmann::json checks = nlohmann::json::array();
-    for (const CheckOutcome& c : r.verdict.checks)
-        checks.push_back({{"name", c.name}, {"pass", c.pass}, {"detail", c.detail}});
-    return {
+    ordered j = {
         {"reference", in.referencePath.string()},
         {"candidate", in.candidatePath.string()},
+        {"status", std::string(toString(r.status()))},
         {"width", in.reference.width},
         {"height", in.reference.height},
         {"pass", r.verdict.pass},
         {"reasons", r.verdict.reasons()},
-        {"checks", checks},
+        {"checks", checksJson(r.verdict)},
         {"metrics",
          {{"compared_pixels", p.comparedPixels},
           {"channels", p.channels},
@@ -54,8 +71,8 @@ nlohmann::json toJson(const CompareInputs& in, const CompareResult& r, const Tol
           {"p95", r.flipStats.p95},
           {"p99", r.flipStats.p99},
           {"max", r.flipStats.max},
-          {"start_exposure", r.flip.hdr ? nlohmann::json(r.flip.startExposure) : nlohmann::json()},
-          {"stop_exposure", r.flip.hdr ? nlohmann::json(r.flip.stopExposure) : nlohmann::json()},
+          {"start_exposure", r.flip.hdr ? ordered(r.flip.startExposure) : ordered()},
+          {"stop_exposure", r.flip.hdr ? ordered(r.flip.stopExposure) : ordered()},
           {"exposures", r.flip.exposures}}},
         {"tolerance",
          {{"threshold", optionalJson(t.threshold)},
@@ -68,6 +85,8 @@ nlohmann::json toJson(const CompareInputs& in, const CompareResult& r, const Tol
             {"p99", optionalJson(t.flipP99)}}},
           {"combine", std::string(toString(t.combine.value_or(Combine::AllOf)))}}},
     };
+    if (r.warn) j["warn"] = {{"pass", r.warn->pass}, {"checks", checksJson(*r.warn)}};
+    return j;
 }
 
 std::string metricsSummary(const CompareResult& r) {

@@ -38,21 +38,34 @@ std::string escapeMarkup(std::string_view text) {
 }
 
 JunitCase junitCase(const CompareInputs& in, const CompareResult& r, double seconds) {
+    std::vector<std::string> reasons = r.verdict.reasons();
+    if (r.status() == Status::Warn)
+        for (const CheckOutcome& c : r.warn->checks)
+            if (!c.pass) reasons.push_back("WARN: " + c.detail);
     return {in.candidatePath.filename().string(),
             "pbrender.compare",
             seconds,
             r.verdict.pass,
-            r.verdict.reasons(),
+            false,
+            reasons,
             "reference: " + in.referencePath.string() +
                 "\ncandidate: " + in.candidatePath.string() + "\n" + metricsSummary(r)};
 }
 
+JunitCase junitErrorCase(const std::string& name, const std::filesystem::path& reference,
+                         const std::filesystem::path& candidate, const std::string& message) {
+    JunitCase c{name, "pbrender.compare", 0.0, false, true, {message}, {}};
+    c.details = "reference: " + reference.string() + "\ncandidate: " + candidate.string() + "\n";
+    return c;
+}
+
 void writeJunitXml(const std::filesystem::path& path, const std::string& suite,
                    std::span<const JunitCase> cases) {
-    size_t failures = 0;
+    size_t failures = 0, errors = 0;
     double total = 0.0;
     for (const JunitCase& c : cases) {
-        failures += !c.passed;
+        errors += c.error;
+        failures += !c.passed && !c.error;
         total += c.seconds;
     }
     auto seconds = [](double s) {
@@ -62,17 +75,21 @@ void writeJunitXml(const std::filesystem::path& path, const std::string& suite,
     };
     std::ostringstream out;
     out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites tests=\"" << cases.size()
-        << "\" failures=\"" << failures << "\" errors=\"0\" time=\"" << seconds(total) << "\">\n"
+        << "\" failures=\"" << failures << "\" errors=\"" << errors << "\" time=\""
+        << seconds(total) << "\">\n"
         << "  <testsuite name=\"" << escapeMarkup(suite) << "\" tests=\"" << cases.size()
-        << "\" failures=\"" << failures << "\" errors=\"0\" skipped=\"0\" time=\"" << seconds(total)
-        << "\">\n";
+        << "\" failures=\"" << failures << "\" errors=\"" << errors << "\" skipped=\"0\" time=\""
+        << seconds(total) << "\">\n";
     for (const JunitCase& c : cases) {
         out << "    <testcase name=\"" << escapeMarkup(c.name) << "\" classname=\""
             << escapeMarkup(c.className) << "\" time=\"" << seconds(c.seconds) << "\">\n";
         std::string message;
         for (const std::string& reason : c.reasons)
             message += (message.empty() ? "" : "; ") + reason;
-        if (!c.passed)
+        if (c.error)
+            out << "      <error message=\"" << escapeMarkup(message) << "\" type=\"InputError\">"
+                << escapeMarkup(message) << "</error>\n";
+        else if (!c.passed)
             out << "      <failure message=\"" << escapeMarkup(message)
                 << "\" type=\"ImageMismatch\">" << escapeMarkup(message) << "</failure>\n";
         if (!c.details.empty())

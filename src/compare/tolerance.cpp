@@ -38,13 +38,14 @@ void checkKeys(const json& obj, const std::vector<std::string>& known, const std
     }
 }
 
-void parseFlip(const json& flip, const std::string& where, Tolerance& t) {
-    if (!flip.is_object()) throw InputError(where + ":/flip", "expected an object");
-    checkKeys(flip, {"mean", "p95", "p99", "ppd"}, where, "/flip");
-    if (flip.contains("mean")) t.flipMean = number(flip["mean"], where, "/flip/mean");
-    if (flip.contains("p95")) t.flipP95 = number(flip["p95"], where, "/flip/p95");
-    if (flip.contains("p99")) t.flipP99 = number(flip["p99"], where, "/flip/p99");
-    if (flip.contains("ppd")) t.pixelsPerDegree = float(number(flip["ppd"], where, "/flip/ppd"));
+void parseFlip(const json& flip, const std::string& where, const std::string& at, Tolerance& t) {
+    if (!flip.is_object()) throw InputError(where + ":" + at + "/flip", "expected an object");
+    checkKeys(flip, {"mean", "p95", "p99", "ppd"}, where, at + "/flip");
+    if (flip.contains("mean")) t.flipMean = number(flip["mean"], where, at + "/flip/mean");
+    if (flip.contains("p95")) t.flipP95 = number(flip["p95"], where, at + "/flip/p95");
+    if (flip.contains("p99")) t.flipP99 = number(flip["p99"], where, at + "/flip/p99");
+    if (flip.contains("ppd"))
+        t.pixelsPerDegree = float(number(flip["ppd"], where, at + "/flip/ppd"));
 }
 
 void requireRange(const std::optional<double>& v, double lo, double hi, const std::string& where,
@@ -93,26 +94,38 @@ PixelCompareOptions pixelOptions(const Tolerance& t) {
             t.shiftRadius.value_or(0), t.compareAlpha.value_or(true) ? 4 : 3};
 }
 
-Tolerance parseTolerance(std::string_view text, const std::string& where) {
+namespace {
+
+// The pixel thresholds and FLIP bounds of `j` (the top level, or the "warn" object).
+void parseThresholds(const json& j, const std::string& where, const std::string& at, Tolerance& t) {
+    if (j.contains("threshold"))
+        t.threshold = float(number(j["threshold"], where, at + "/threshold"));
+    if (j.contains("relative_threshold"))
+        t.relativeThreshold =
+            float(number(j["relative_threshold"], where, at + "/relative_threshold"));
+    if (j.contains("fail_fraction"))
+        t.failFraction = number(j["fail_fraction"], where, at + "/fail_fraction");
+    if (j.contains("flip")) parseFlip(j["flip"], where, at, t);
+}
+
+}  // namespace
+
+ToleranceSpec parseToleranceSpec(std::string_view text, const std::string& where) {
     const json j = parseJsonText(text, where);
     if (!j.is_object()) throw InputError(where, "expected a JSON object of tolerances");
     checkKeys(j,
               {"threshold", "relative_threshold", "fail_fraction", "shift_radius", "flip",
-               "combine", "compare_alpha"},
+               "combine", "compare_alpha", "warn"},
               where, "");
-    Tolerance t;
-    if (j.contains("threshold")) t.threshold = float(number(j["threshold"], where, "/threshold"));
-    if (j.contains("relative_threshold"))
-        t.relativeThreshold = float(number(j["relative_threshold"], where, "/relative_threshold"));
-    if (j.contains("fail_fraction"))
-        t.failFraction = number(j["fail_fraction"], where, "/fail_fraction");
+    ToleranceSpec spec;
+    Tolerance& t = spec.fail;
+    parseThresholds(j, where, "", t);
     if (j.contains("shift_radius")) {
         const json& r = j["shift_radius"];
         if (!r.is_number_integer())
             throw InputError(where + ":/shift_radius", "expected an integer");
         t.shiftRadius = r.get<int>();
     }
-    if (j.contains("flip")) parseFlip(j["flip"], where, t);
     if (j.contains("combine")) {
         const json& c = j["combine"];
         if (c == "all-of")
@@ -129,15 +142,51 @@ Tolerance parseTolerance(std::string_view text, const std::string& where) {
         t.compareAlpha = j["compare_alpha"].get<bool>();
     }
     validateTolerance(t, where);
-    return t;
+    if (j.contains("warn")) {
+        const json& w = j["warn"];
+        if (!w.is_object())
+            throw InputError(where + ":/warn", "expected an object of warn thresholds");
+        checkKeys(w, {"threshold", "relative_threshold", "fail_fraction", "flip"}, where, "/warn");
+        parseThresholds(w, where, "/warn", spec.warn);
+        if (spec.warn.pixelsPerDegree)
+            throw InputError(where + ":/warn/flip/ppd",
+                             "the viewing condition is set once, in /flip/ppd");
+        validateTolerance(spec.warn, where + ":/warn");
+    }
+    return spec;
 }
 
-Tolerance readToleranceFile(const std::filesystem::path& path) {
+Tolerance parseTolerance(std::string_view text, const std::string& where) {
+    return parseToleranceSpec(text, where).fail;
+}
+
+ToleranceSpec readToleranceSpec(const std::filesystem::path& path) {
     std::ifstream in(path);
     if (!in) throw InputError(path.string(), "cannot read tolerance file");
     std::stringstream text;
     text << in.rdbuf();
-    return parseTolerance(text.str(), path.string());
+    return parseToleranceSpec(text.str(), path.string());
+}
+
+Tolerance readToleranceFile(const std::filesystem::path& path) {
+    return readToleranceSpec(path).fail;
+}
+
+bool hasWarnChecks(const Tolerance& w) {
+    return w.threshold || w.relativeThreshold || w.failFraction || w.flipMean || w.flipP95 ||
+           w.flipP99;
+}
+
+Tolerance warnTolerance(const Tolerance& warn, const Tolerance& fail) {
+    Tolerance t = warn;
+    t.shiftRadius = fail.shiftRadius;
+    t.compareAlpha = fail.compareAlpha;
+    t.combine = fail.combine;
+    t.pixelsPerDegree = fail.pixelsPerDegree;
+    const bool pixelCheck = warn.threshold || warn.relativeThreshold || warn.failFraction;
+    if (pixelCheck && !t.relativeThreshold) t.relativeThreshold = fail.relativeThreshold;
+    if (pixelCheck && !t.threshold) t.threshold = fail.threshold;
+    return t;
 }
 
 void validateTolerance(const Tolerance& t, const std::string& where) {

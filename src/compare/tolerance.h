@@ -35,10 +35,26 @@ Tolerance overlay(Tolerance base, const Tolerance& over);
 // comparison demands identical pixels).
 bool usesPixelCheck(const Tolerance& t);
 
+// A tolerance file: the tolerance, and optionally warn thresholds ("warn": {...}) — the same
+// checks, stricter, whose failure makes a passing comparison a warning (exit 3).
+struct ToleranceSpec {
+    Tolerance fail;
+    Tolerance warn;  // only threshold, relative_threshold, fail_fraction and flip bounds
+};
+
 // Parses the tolerance JSON format (docs/compare.md). `where` names the source in errors, which
 // are InputErrors carrying a JSON pointer, e.g. "tol.json:/flip/mean: expected a number".
-Tolerance parseTolerance(std::string_view jsonText, const std::string& where);
-Tolerance readToleranceFile(const std::filesystem::path& path);
+ToleranceSpec parseToleranceSpec(std::string_view jsonText, const std::string& where);
+ToleranceSpec readToleranceSpec(const std::filesystem::path& path);
+Tolerance parseTolerance(std::string_view jsonText, const std::string& where);  // .fail
+Tolerance readToleranceFile(const std::filesystem::path& path);                 // .fail
+
+// True if `warn` sets any threshold or bound (else there is no warn check).
+bool hasWarnChecks(const Tolerance& warn);
+
+// The tolerance the warn check runs: `warn`'s thresholds and bounds, with the shift radius,
+// channels, combine rule, relative threshold (unless warn sets one) and ppd of `fail`.
+Tolerance warnTolerance(const Tolerance& warn, const Tolerance& fail);
 
 // Throws InputError if a value is out of range (negative thresholds, fraction outside [0, 1], ...).
 void validateTolerance(const Tolerance& t, const std::string& where);

@@ -11,6 +11,7 @@ enum ExitCode : int {
     kExitOk = 0,
     kExitFailed = 1,    // a render or a comparison failed
     kExitBadInput = 2,  // bad usage or bad input (scene, model, image, flags)
+    kExitWarn = 3,      // compare: within the tolerance, but over a warn threshold
 };
 
 // Bad user input: a file, a JSON pointer or glTF element, and what was expected.

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <iostream>
+#include <sstream>
 #include <vector>
 
 #include "compare/diff_map.h"
@@ -73,29 +75,37 @@ TEST_F(CompareCommand, WritesRequestedOutputs) {
               kExitOk);
 }
 
-TEST_F(CompareCommand, InputErrorsAreThrown) {
+// What runCommand printed on stderr.
+struct CaptureStderr {
+    std::ostringstream text;
+    std::streambuf* old = std::cerr.rdbuf(text.rdbuf());
+    ~CaptureStderr() { std::cerr.rdbuf(old); }
+};
+
+TEST_F(CompareCommand, ImagesThatCannotBeComparedExitTwoWithTheReason) {
     const std::string small = (dir_ / "small.png").string();
     writeDisplayPng(small, flat(16, 32, 0.5f, 0.5f, 0.5f));
-    try {
-        runCommand({"compare", ref_, small});
-        FAIL() << "expected InputError";
-    } catch (const InputError& e) {
-        EXPECT_NE(std::string(e.what()).find("16x32"), std::string::npos) << e.what();
-        EXPECT_NE(std::string(e.what()).find("32x32"), std::string::npos) << e.what();
+    {
+        CaptureStderr err;
+        EXPECT_EQ(runCommand({"compare", ref_, small}), kExitBadInput);
+        EXPECT_NE(err.text.str().find("16x32"), std::string::npos) << err.text.str();
+        EXPECT_NE(err.text.str().find("32x32"), std::string::npos) << err.text.str();
     }
     const std::string missing = (dir_ / "missing.png").string();
-    try {
-        runCommand({"compare", ref_, missing});
-        FAIL() << "expected InputError";
-    } catch (const InputError& e) {
-        EXPECT_NE(std::string(e.what()).find(missing), std::string::npos) << e.what();
-    }
+    CaptureStderr err;
+    EXPECT_EQ(runCommand({"compare", ref_, missing}), kExitBadInput);
+    EXPECT_NE(err.text.str().find(missing), std::string::npos) << err.text.str();
+}
+
+TEST_F(CompareCommand, BadArgumentsAreThrown) {
     EXPECT_THROW(runCommand({"compare", ref_, same_, "--fail-fraction", "2"}), InputError);
+    std::ofstream(dir_ / "plain") << "a file";
     EXPECT_THROW(
-        runCommand({"compare", ref_, same_, "--report", (dir_ / "no/such/dir/r.html").string()}),
+        runCommand({"compare", ref_, same_, "--report", (dir_ / "plain" / "r.html").string()}),
         InputError);
     EXPECT_THROW(runCommand({"compare", ref_, same_, "--mask", "m.png", "--mask-alpha"}),
                  CLI::ParseError);
+    EXPECT_THROW(runCommand({"compare", ref_, same_, "--diff-scale", "0"}), InputError);
 }
 
 }  // namespace

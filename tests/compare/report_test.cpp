@@ -57,7 +57,8 @@ TEST(CompareReport, HtmlEmbedsReferenceCandidateAndDiff) {
     EXPECT_NE(html.find("id=\"ref\""), std::string::npos);
     EXPECT_NE(html.find("id=\"cand\""), std::string::npos);
     EXPECT_NE(html.find("id=\"diff\""), std::string::npos);
-    EXPECT_EQ(count(html, "src=\"data:image/png;base64,"), 4u);  // three images + the flip view
+    EXPECT_NE(html.find("id=\"abs\""), std::string::npos);
+    EXPECT_EQ(count(html, "src=\"data:image/png;base64,"), 5u);  // four images + the flip view
     EXPECT_NE(html.find("FAIL"), std::string::npos);
     EXPECT_NE(html.find("refs/a&amp;b&lt;1&gt;.png"), std::string::npos);
     EXPECT_EQ(html.find("a&b<1>"), std::string::npos);
