@@ -27,7 +27,7 @@ endfunction()
 
 pbr_test_suite(core    DEPS pbr_core)
 pbr_test_suite(image   DEPS pbr_image)
-pbr_test_suite(compare DEPS pbr_compare pbr_cli)
+pbr_test_suite(compare DEPS pbr_compare pbr_cli NEEDS_EXE)
 pbr_test_suite(assets  DEPS pbr_assets)
 pbr_test_suite(scene   DEPS pbr_scene)
 pbr_test_suite(shading DEPS pbr_core glm::glm)

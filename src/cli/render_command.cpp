@@ -59,9 +59,10 @@ std::vector<FlagOverride> shortcutOverrides(const RenderArgs& a) {
         *std::to_chars(text, text + sizeof text - 1, *a.exposure).ptr = '\0';  // shortest: "1.5"
         add("--exposure", "exposure", text, text);
     }
-    if (!a.tonemap.empty()) add("--tonemap", "tonemap", a.tonemap, dumpJson(a.tonemap));
-    if (!a.ibl.empty()) add("--ibl", "ibl", a.ibl, dumpJson(a.ibl));
-    if (!a.view.empty()) add("--view", "view", a.view, dumpJson(a.view));
+    if (!a.tonemap.empty())
+        add("--tonemap", "tonemap", a.tonemap, dumpJson(nlohmann::json(a.tonemap)));
+    if (!a.ibl.empty()) add("--ibl", "ibl", a.ibl, dumpJson(nlohmann::json(a.ibl)));
+    if (!a.view.empty()) add("--view", "view", a.view, dumpJson(nlohmann::json(a.view)));
     return flags;
 }
 

@@ -40,5 +40,6 @@ std::string withoutJsonExceptionPrefix(std::string_view message);
 
 // `value.dump()` that never throws: invalid UTF-8 in strings is replaced, not an exception.
 std::string dumpJson(const nlohmann::json& value, int indent = -1);
+std::string dumpJson(const nlohmann::ordered_json& value, int indent = -1);  // keys as inserted
 
 }  // namespace pbr
