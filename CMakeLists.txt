@@ -66,6 +66,8 @@ pbr_module(cli    DEPS pbr_render pbr_compare CLI11::CLI11)
 add_executable(pbrender src/main.cpp)
 target_link_libraries(pbrender PRIVATE pbr_cli pbr_warnings)
 
+include(cmake/Install.cmake)
+
 if(PBRENDER_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -54,7 +54,8 @@ int runApp(int argc, const char* const* argv) {
 
     std::vector<Command> commands = {registerRenderCommand(app), registerInfoCommand(app),
                                      registerCompareCommand(app), registerValidateCommand(app),
-                                     registerCacheCommand(app)};
+                                     registerCacheCommand(app), registerCompletionCommand(app),
+                                     registerManCommand(app)};
     if (argc <= 1) {  // bare `pbrender`: the overview, not an error
         std::printf("%s", app.help().c_str());
         return kExitOk;

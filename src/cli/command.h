@@ -18,5 +18,7 @@ Command registerInfoCommand(CLI::App& parent);
 Command registerCompareCommand(CLI::App& parent);
 Command registerValidateCommand(CLI::App& parent);
 Command registerCacheCommand(CLI::App& parent);
+Command registerCompletionCommand(CLI::App& parent);
+Command registerManCommand(CLI::App& parent);
 
 }  // namespace pbr::cli
