@@ -37,3 +37,9 @@ pbr_test_suite(cli     DEPS pbr_cli LABELS gpu NEEDS_EXE)
 
 # Golden-image regression (golden/cases.json, docs/golden-tests.md): ctest -L golden
 add_subdirectory(golden)
+
+# cmake --install into a DESTDIR, the man page and completions, the Debian package (CPack).
+add_test(NAME install.destdir-man-completions-deb
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${CMAKE_BINARY_DIR}
+                 ${CMAKE_BINARY_DIR}/install-test)
+set_tests_properties(install.destdir-man-completions-deb PROPERTIES LABELS "install" TIMEOUT 300)
