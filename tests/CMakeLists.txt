@@ -43,3 +43,10 @@ add_test(NAME install.destdir-man-completions-deb
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${CMAKE_BINARY_DIR}
                  ${CMAKE_BINARY_DIR}/install-test)
 set_tests_properties(install.destdir-man-completions-deb PROPERTIES LABELS "install" TIMEOUT 300)
+
+# The CI job example of docs/ci.md, run against two goldens of this repository.
+add_test(NAME install.ci-example
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/ci_example_test.sh $<TARGET_FILE:pbrender> ${CMAKE_SOURCE_DIR}
+                 ${CMAKE_BINARY_DIR}/ci-example-test)
+set_tests_properties(install.ci-example PROPERTIES LABELS "install;gpu" TIMEOUT 300
+                     ENVIRONMENT "PBRENDER_ASSET_ROOT=${PBRENDER_ASSET_ROOT_NORMAL}")
