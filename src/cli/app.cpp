@@ -18,13 +18,19 @@ constexpr const char* kFooter = R"(Examples:
   pbrender render -o out/spheres.png -o out/spheres.exr     # the built-in sphere grid
   pbrender render scenes/damaged-helmet.json -o helmet.png --width 1024 --height 1024
   pbrender render scene.json --set camera.fov=30 --set 'lights[0].color=[1,0.8,0.6]' -o a.exr
+  pbrender render scene.json --dump-scene                   # resolved scene, camera included
   pbrender compare golden.exr candidate.exr --flip-mean 0.01 --diff diff.png
+  pbrender compare goldens/ renders/ --junit junit.xml --report report.html
   pbrender validate scenes/*.json
-  pbrender info
+  pbrender info                                             # devices, asset root, cache
+  pbrender cache list
 
-Exit codes: 0 success, 1 a render or comparison failed, 2 bad usage or bad input.
-Messages go to stderr; stdout carries only machine-readable output (--json, --dump-scene).
-Documentation: README.md and docs/ in the source tree.)";
+Exit codes: 0 success, 1 a render or comparison failed, 2 bad usage or bad input,
+3 compare passed but over a --warn-* threshold.
+Messages go to stderr; stdout carries only machine-readable output (--json, --dump-scene, info,
+cache list). Errors name where a value came from: FILE:/json/pointer, --set N, or the flag.
+Environment: PBRENDER_ASSET_ROOT, PBRENDER_SEARCH_PATH, PBRENDER_CACHE_MAX_SIZE, XDG_CACHE_HOME.
+Documentation: man pbrender, README.md and docs/ in the source tree.)";
 
 // "pbrender render" when the parse failed inside `render`: the help that explains the error.
 std::string commandPath(const CLI::App& app) {
@@ -50,7 +56,9 @@ int runApp(int argc, const char* const* argv) {
     app.fallthrough();  // -q/-v may also follow the subcommand
     bool quiet = false, verbose = false;
     app.add_flag("-q,--quiet", quiet, "Only print warnings and errors");
-    app.add_flag("-v,--verbose", verbose, "Print more detail (timings, resolved paths)");
+    app.add_flag("-v,--verbose", verbose,
+                 "Print more detail: resolved paths (scene, search path, models, environment, "
+                 "cache, outputs) and per-stage timings");
 
     std::vector<Command> commands = {registerRenderCommand(app), registerInfoCommand(app),
                                      registerCompareCommand(app), registerValidateCommand(app),

@@ -181,9 +181,10 @@ Command registerRenderCommand(CLI::App& parent) {
     auto* sub = parent.add_subcommand("render", "Render a scene file (or the built-in sphere grid) to EXR/PNG");
     sub->add_option("scene", args->scene, "Scene JSON file (docs/scene-format.md); omitted: the built-in default scene")
         ->check(CLI::ExistingFile);
-    sub->add_option("-o,--output", args->outputs,
-                    "Output file, repeatable; by extension: .exr linear radiance (half; --float for 32-bit), "
-                    ".png 8-bit sRGB after exposure and tone mapping");
+    sub->add_option(
+        "-o,--output", args->outputs,
+        "Output file, repeatable; by extension: .exr linear radiance (half; --float for 32-bit), "
+        ".png 8-bit sRGB after exposure and tone mapping; missing folders are created");
     sub->add_option("--set", args->sets, "Override a scene value, repeatable: PATH=VALUE, e.g. camera.fov=30");
     sub->add_option("--search-path", args->searchPaths, "Extra folder to resolve relative scene paths in, repeatable");
     sub->add_option("--width", args->width, "Image width in pixels (render.width)");
@@ -197,7 +198,9 @@ Command registerRenderCommand(CLI::App& parent) {
     sub->add_option("--device", args->device, "Vulkan device: INDEX or NAME-SUBSTRING (see 'pbrender info')");
     sub->add_flag("--validate", args->validate, "Enable Vulkan validation; any validation message fails the render");
     sub->add_flag("--float", args->fullFloat, "Write EXR as 32-bit float instead of half");
-    sub->add_flag("--dump-scene", args->dumpScene, "Print the fully resolved scene as JSON on stdout and exit");
+    sub->add_flag("--dump-scene", args->dumpScene,
+                  "Print the resolved scene as JSON on stdout and exit: every default, the camera "
+                  "as look-at, the -o outputs");
     sub->add_option("--stats", args->statsFile, "Write per-stage timings and counts as JSON");
     sub->add_option("--aov", args->aov,
                     "Extra EXR channels, comma-separated debug views, e.g. basecolor,normal,depth "
