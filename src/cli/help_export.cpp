@@ -23,6 +23,14 @@ std::vector<const CLI::Option*> options(const CLI::App& app) {
     return out;
 }
 
+// A subcommand's options and those of its own subcommands (cache list --json, cache trim ...).
+std::vector<const CLI::Option*> optionsWithNested(const CLI::App& sub) {
+    std::vector<const CLI::Option*> out = options(sub);
+    for (const CLI::App* nested : visibleSubcommands(sub))
+        for (const CLI::Option* o : options(*nested)) out.push_back(o);
+    return out;
+}
+
 bool takesValue(const CLI::Option* o) { return o->get_expected_max() > 0; }  // flags expect 0
 
 std::vector<std::string> names(const CLI::Option* o) {
@@ -168,9 +176,7 @@ std::string bashCompletion(const CLI::App& app) {
     for (const CLI::App* s : visibleSubcommands(app)) {
         std::vector<std::string> words, valued;
         for (const CLI::App* n : visibleSubcommands(*s)) words.push_back(n->get_name());
-        std::vector<const CLI::Option*> opts = options(*s);
-        for (const CLI::App* n : visibleSubcommands(*s))
-            for (const CLI::Option* o : options(*n)) opts.push_back(o);
+        const std::vector<const CLI::Option*> opts = optionsWithNested(*s);
         for (const CLI::Option* o : opts) {
             if (o->get_positional()) continue;
             for (const std::string& n : names(o)) {
@@ -205,9 +211,7 @@ std::string zshCompletion(const CLI::App& app) {
         << "        return\n    fi\n    local command=$words[2]\n    shift words\n    (( CURRENT-- ))\n    case $command in\n";
     for (const CLI::App* s : visibleSubcommands(app)) {
         out << "        " << s->get_name() << ")\n            _arguments -s";
-        std::vector<const CLI::Option*> opts = options(*s);
-        for (const CLI::App* n : visibleSubcommands(*s))
-            for (const CLI::Option* o : options(*n)) opts.push_back(o);
+        const std::vector<const CLI::Option*> opts = optionsWithNested(*s);
         for (const CLI::Option* o : opts) {
             if (o->get_positional()) continue;
             for (const std::string& n : names(o)) {

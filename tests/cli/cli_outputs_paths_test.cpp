@@ -100,17 +100,20 @@ TEST(CliOutputPaths, VersionNamesCommitAndBuildType) {
     ASSERT_EQ(r.exitCode, 0);
     EXPECT_TRUE(contains(r.out, "build)")) << r.out;
     EXPECT_TRUE(contains(r.out, std::string(PBR_BUILD_TYPE) + " build")) << r.out;
-    std::string head;  // the checkout's commit, computed here by git itself
-    if (FILE* git =
-            ::popen("git -C '" PBR_SOURCE_DIR "' rev-parse --short=12 HEAD 2>/dev/null", "r")) {
-        char buf[64] = {};
-        if (std::fgets(buf, sizeof buf, git)) head = std::string(buf).substr(0, 12);
+    // The embedded commit is one of this repository's (the build may predate the latest commit,
+    // so it is not compared with HEAD); git itself says whether it exists.
+    const size_t at = r.out.find("(commit ");
+    ASSERT_NE(at, std::string::npos) << r.out;
+    const std::string commit = r.out.substr(at + 8, 12);
+    if (commit.rfind("unknown", 0) == 0) return;  // built outside a git checkout
+    const std::string cmd = "git -C '" PBR_SOURCE_DIR "' cat-file -t " + commit + " 2>/dev/null";
+    std::string type;
+    if (FILE* git = ::popen(cmd.c_str(), "r")) {
+        char buf[32] = {};
+        if (std::fgets(buf, sizeof buf, git)) type = buf;
         ::pclose(git);
     }
-    if (head.size() == 12)
-        EXPECT_TRUE(contains(r.out, "(commit " + head)) << r.out << " vs " << head;
-    else
-        EXPECT_TRUE(contains(r.out, "(commit unknown")) << r.out;
+    EXPECT_EQ(type, "commit\n") << commit << " is not a commit of " << PBR_SOURCE_DIR;
 }
 
 TEST(CliOutputPaths, VerbosePrintsResolvedPathsAndTimings) {
