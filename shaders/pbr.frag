@@ -11,20 +11,15 @@ layout(location = 3) in vec2 inUv0;
 layout(location = 4) in vec2 inUv1;
 layout(location = 5) in vec4 inColor;
 
-layout(set = 0, binding = 0) uniform Frame { FrameUniforms frame; };
-layout(set = 0, binding = 1) uniform samplerCube environmentMap;
-layout(set = 0, binding = 2) uniform samplerCube prefilteredMap;
-layout(set = 0, binding = 3) uniform sampler2D brdfLut;
-layout(set = 1, binding = 0) uniform Material { MaterialUniforms material; };
-layout(set = 1, binding = 1) uniform sampler2D textures[5];
+layout(set = 0, binding = kBindingFrameUniforms) uniform Frame { FrameUniforms frame; };
+layout(set = 0, binding = kBindingEnvironment) uniform samplerCube environmentMap;
+layout(set = 0, binding = kBindingPrefiltered) uniform samplerCube prefilteredMap;
+layout(set = 0, binding = kBindingBrdfLut) uniform sampler2D brdfLut;
+layout(std430, set = 0, binding = kBindingLights) readonly buffer Lights { GpuLight lights[]; };
+layout(set = 1, binding = kBindingMaterialUniforms) uniform Material { MaterialUniforms material; };
+layout(set = 1, binding = kBindingMaterialTextures) uniform sampler2D textures[kTextureSlotCount];
 
 layout(location = 0) out vec4 outColor;
-
-// Debug views, in pbr::DebugView order.
-const int kViewFinal = 0, kViewBaseColor = 1, kViewNormal = 2, kViewTangent = 3, kViewUv0 = 4,
-          kViewMetallic = 5, kViewRoughness = 6, kViewOcclusion = 7, kViewEmissive = 8,
-          kViewFresnel = 9, kViewDistribution = 10, kViewGeometry = 11, kViewDiffuse = 12,
-          kViewSpecular = 13, kViewDirect = 14, kViewIbl = 15, kViewAmbient = 16, kViewDepth = 17;
 
 bool hasTexture(int slot) { return (material.texCoordB.y & (1 << slot)) != 0; }
 
@@ -70,11 +65,16 @@ Surface readSurface() {
 
     vec3 n = normalize(inNormal);
     vec3 t = inTangent.xyz;
-    // Back faces of double-sided materials shade with the flipped normal.
-    if (!gl_FrontFacing) n = -n;
     s.tangent = length(t) > 0.0 ? normalize(t - n * dot(n, t)) : vec3(0.0);
+    vec3 b = cross(n, s.tangent) * (inTangent.w < 0.0 ? -1.0 : 1.0);
+    // A back face of a double-sided material is the same sheet seen from behind: its surface
+    // normals are the negated front ones, so the whole tangent frame flips (not only n).
+    if (!gl_FrontFacing) {
+        n = -n;
+        s.tangent = -s.tangent;
+        b = -b;
+    }
     if (hasTexture(kTexNormal) && material.texCoordB.z != 0 && length(t) > 0.0) {
-        vec3 b = cross(n, s.tangent) * (inTangent.w < 0.0 ? -1.0 : 1.0);
         vec3 tn = sampleSlot(kTexNormal, material.texCoordA.z).xyz * 2.0 - 1.0;
         tn.xy *= material.params.z;
         n = normalize(mat3(s.tangent, b, n) * tn);
@@ -104,9 +104,16 @@ vec3 incidentLight(GpuLight light, vec3 p, out vec3 l) {
     }
     if (kind == kLightSpot) {
         float cd = dot(normalize(light.directionRange.xyz), -l);
-        // smoothstep is undefined for equal edges: a hard-edged spot (inner = outer) uses step.
-        attenuation *= light.cone.x > light.cone.y ? smoothstep(light.cone.y, light.cone.x, cd)
-                                                   : step(light.cone.y, cd);
+        float cone;
+        if (light.cone.x <= light.cone.y) {
+            cone = step(light.cone.y, cd);  // inner = outer: a hard edge (both ramps divide by 0)
+        } else if (int(light.cone.z) == kFalloffKhr) {
+            float t = clamp((cd - light.cone.y) / (light.cone.x - light.cone.y), 0.0, 1.0);
+            cone = t * t;  // KHR_lights_punctual: the squared linear ramp
+        } else {
+            cone = smoothstep(light.cone.y, light.cone.x, cd);  // scene spots (docs/shading.md)
+        }
+        attenuation *= cone;
     }
     return light.colorR0.rgb * attenuation;
 }
@@ -128,7 +135,7 @@ void main() {
     float firstD = 0.0, firstG = 0.0;
     for (int i = 0; i < frame.modes.z; ++i) {
         vec3 l;
-        vec3 radiance = incidentLight(frame.lights[i], inWorldPos, l);
+        vec3 radiance = incidentLight(lights[i], inWorldPos, l);
         float NoL = dot(n, l);
         if (NoL <= 0.0) continue;
         vec3 h = normalize(l + v);
@@ -150,7 +157,8 @@ void main() {
                                                     uint(frame.shading.y), frame.shading.z, frame.env.w, frame.env);
         if (frame.modes.w != 0) {
             vec3 kD = (vec3(1.0) - F_SchlickSG(f0, NoV)) * (1.0 - s.metallic);
-            iblDiffuse = kD * s.baseColor * shIrradiance(frame.sh, n) * frame.env.x;
+            // SH coefficients are in the environment's frame: rotate n the way the specular lookups do.
+            iblDiffuse = kD * s.baseColor * shIrradiance(frame.sh, environmentDirection(n, frame.env)) * frame.env.x;
         }
         iblDiffuse *= s.occlusion;
         iblSpecular *= s.occlusion;

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "anim/frame_scene.h"
 #include "core/json_text.h"
 #include "core/log.h"
 #include "core/shell_quote.h"
@@ -48,7 +49,10 @@ int dumpResolvedScene(Scene scene, const std::vector<std::string>& outputs) {
     }
     if (scene.camera.mode != CameraMode::LookAt) {
         RenderStats stats;
-        const LoadedScene loaded = loadScene(scene, stats);
+        LoadedScene loaded = loadScene(scene, stats);
+        // An animation frames all its frames at once (glTF clips move the models): the camera a
+        // batch renders with.
+        if (scene.animation.present) loaded.framing = anim::FrameEvaluator(loaded).framing();
         const float aspect = float(scene.render.width) / float(scene.render.height);
         if (const std::optional<CameraDesc> camera = resolvedLookAt(loaded, aspect))
             scene.camera = *camera;

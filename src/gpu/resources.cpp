@@ -1,7 +1,6 @@
 #include "gpu/resources.h"
 
 #include <algorithm>
-#include <bit>
 #include <cstring>
 
 namespace pbr::gpu {
@@ -24,10 +23,6 @@ Buffer createHostBuffer(const Context& ctx, std::span<const std::byte> data, vk:
     Buffer buf = createHostBuffer(ctx, data.size(), usage);
     if (!data.empty()) std::memcpy(buf.mapped, data.data(), data.size());
     return buf;
-}
-
-uint32_t mipCountFor(uint32_t width, uint32_t height) {
-    return uint32_t(std::bit_width(std::max(width, height)));
 }
 
 Image createImage(const Context& ctx, const ImageDesc& desc) {
@@ -73,6 +68,14 @@ void transition(const vk::raii::CommandBuffer& cmd, const Image& image, vk::Imag
         .image = *image.image,
         .subresourceRange = {aspect, 0, image.mipLevels, 0, image.layers}};
     cmd.pipelineBarrier2({.imageMemoryBarrierCount = 1, .pImageMemoryBarriers = &barrier});
+}
+
+void barrierTransferToHost(const vk::raii::CommandBuffer& cmd) {
+    const vk::MemoryBarrier2 barrier{.srcStageMask = vk::PipelineStageFlagBits2::eAllTransfer,
+                                     .srcAccessMask = vk::AccessFlagBits2::eTransferWrite,
+                                     .dstStageMask = vk::PipelineStageFlagBits2::eHost,
+                                     .dstAccessMask = vk::AccessFlagBits2::eHostRead};
+    cmd.pipelineBarrier2({.memoryBarrierCount = 1, .pMemoryBarriers = &barrier});
 }
 
 namespace {

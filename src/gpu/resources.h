@@ -43,13 +43,14 @@ struct ImageDesc {
 
 Image createImage(const Context& ctx, const ImageDesc& desc);
 
-// Full mip chain length for a size.
-uint32_t mipCountFor(uint32_t width, uint32_t height);
-
 // Records a layout transition of all mips/layers with synchronization2 (coarse stages: offline
 // rendering does few transitions, so simplicity wins over minimal barriers).
 void transition(const vk::raii::CommandBuffer& cmd, const Image& image, vk::ImageLayout from,
                 vk::ImageLayout to, vk::ImageAspectFlags aspect = vk::ImageAspectFlagBits::eColor);
+
+// Makes transfer writes (copies into host-visible buffers) visible to host reads after the fence:
+// record it after every copy whose result the CPU reads.
+void barrierTransferToHost(const vk::raii::CommandBuffer& cmd);
 
 // Uploads `data` (tightly packed, level 0 of every layer, layer-major) through a staging buffer,
 // then fills the remaining mips by linear blits; leaves the image SHADER_READ_ONLY_OPTIMAL.

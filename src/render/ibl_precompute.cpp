@@ -4,8 +4,10 @@
 #include <cstring>
 
 #include "brdf_lut.comp.spv.h"
+#include "core/mip_levels.h"
 #include "gpu/pipeline.h"
 #include "prefilter.comp.spv.h"
+#include "shared/gpu_types.h"
 
 namespace pbr {
 namespace {
@@ -31,16 +33,22 @@ void imageBarrier(const vk::raii::CommandBuffer& cmd, const gpu::Image& image, v
 
 int prefilterSizeFor(int faceSize) { return std::min(faceSize, kPrefilterMaxSize); }
 
+int prefilterSamplesForLevel(int base, int level) {
+    long long n = base;
+    for (int m = 1; m < level && n < kPrefilterMaxSamples; ++m) n *= 4;
+    return int(std::min<long long>(std::max(n, 1LL), std::max(base, kPrefilterMaxSamples)));
+}
+
 int prefilterLevelsFor(int faceSize) {
-    return std::min(kPrefilterLevels, int(gpu::mipCountFor(uint32_t(prefilterSizeFor(faceSize)), 1)));
+    return std::min(kPrefilterLevels, fullMipCount(prefilterSizeFor(faceSize)));
 }
 
 IblPrecompute::IblPrecompute(const gpu::Context& ctx) {
     const vk::raii::Device& device = ctx.device();
     const std::array bindings = {
-        vk::DescriptorSetLayoutBinding{.binding = 0, .descriptorType = vk::DescriptorType::eCombinedImageSampler,
+        vk::DescriptorSetLayoutBinding{.binding = shader::kBindingPrefilterSource, .descriptorType = vk::DescriptorType::eCombinedImageSampler,
                                        .descriptorCount = 1, .stageFlags = vk::ShaderStageFlagBits::eCompute},
-        vk::DescriptorSetLayoutBinding{.binding = 1, .descriptorType = vk::DescriptorType::eStorageImage,
+        vk::DescriptorSetLayoutBinding{.binding = shader::kBindingPrefilterTarget, .descriptorType = vk::DescriptorType::eStorageImage,
                                        .descriptorCount = 1, .stageFlags = vk::ShaderStageFlagBits::eCompute}};
     setLayout_ = device.createDescriptorSetLayout({.bindingCount = uint32_t(bindings.size()), .pBindings = bindings.data()});
     const vk::PushConstantRange push{.stageFlags = vk::ShaderStageFlagBits::eCompute, .size = sizeof(PushParams)};
@@ -69,7 +77,10 @@ gpu::Image IblPrecompute::prefilter(gpu::Context& ctx, const gpu::Image& radianc
                                             .mipLevels = uint32_t(prefilterLevelsFor(int(radiance.extent.width))),
                                             .cube = true,
                                             .usage = vk::ImageUsageFlagBits::eSampled | vk::ImageUsageFlagBits::eStorage |
-                                                     vk::ImageUsageFlagBits::eTransferSrc});
+                                                     vk::ImageUsageFlagBits::eTransferSrc |
+                                                     vk::ImageUsageFlagBits::eTransferDst});
+    // Level 0 is copied when the sizes match; a larger source is sampled at the matching mip.
+    const bool copyMirrorLevel = radiance.extent.width == size;
     // One 2D-array view per mip (storage images address a single level).
     std::vector<vk::raii::ImageView> mipViews;
     for (uint32_t m = 0; m < out.mipLevels; ++m)
@@ -87,19 +98,30 @@ gpu::Image IblPrecompute::prefilter(gpu::Context& ctx, const gpu::Image& radianc
     for (uint32_t m = 0; m < out.mipLevels; ++m) {
         const vk::DescriptorImageInfo targetInfo{.imageView = *mipViews[m], .imageLayout = vk::ImageLayout::eGeneral};
         ctx.device().updateDescriptorSets(
-            {vk::WriteDescriptorSet{.dstSet = *sets[m], .dstBinding = 0, .descriptorCount = 1,
+            {vk::WriteDescriptorSet{.dstSet = *sets[m], .dstBinding = shader::kBindingPrefilterSource, .descriptorCount = 1,
                                     .descriptorType = vk::DescriptorType::eCombinedImageSampler, .pImageInfo = &sourceInfo},
-             vk::WriteDescriptorSet{.dstSet = *sets[m], .dstBinding = 1, .descriptorCount = 1,
+             vk::WriteDescriptorSet{.dstSet = *sets[m], .dstBinding = shader::kBindingPrefilterTarget, .descriptorCount = 1,
                                     .descriptorType = vk::DescriptorType::eStorageImage, .pImageInfo = &targetInfo}},
             {});
     }
     ctx.submitAndWait([&](const vk::raii::CommandBuffer& cmd) {
-        imageBarrier(cmd, out, vk::ImageLayout::eUndefined, vk::ImageLayout::eGeneral);
+        if (copyMirrorLevel) {
+            imageBarrier(cmd, out, vk::ImageLayout::eUndefined, vk::ImageLayout::eTransferDstOptimal);
+            imageBarrier(cmd, radiance, vk::ImageLayout::eShaderReadOnlyOptimal, vk::ImageLayout::eTransferSrcOptimal);
+            const vk::ImageSubresourceLayers level0{vk::ImageAspectFlagBits::eColor, 0, 0, 6};
+            cmd.copyImage(*radiance.image, vk::ImageLayout::eTransferSrcOptimal, *out.image,
+                          vk::ImageLayout::eTransferDstOptimal,
+                          vk::ImageCopy{.srcSubresource = level0, .dstSubresource = level0, .extent = {size, size, 1}});
+            imageBarrier(cmd, radiance, vk::ImageLayout::eTransferSrcOptimal, vk::ImageLayout::eShaderReadOnlyOptimal);
+            imageBarrier(cmd, out, vk::ImageLayout::eTransferDstOptimal, vk::ImageLayout::eGeneral);
+        } else {
+            imageBarrier(cmd, out, vk::ImageLayout::eUndefined, vk::ImageLayout::eGeneral);
+        }
         cmd.bindPipeline(vk::PipelineBindPoint::eCompute, *prefilterPipeline_);
-        for (uint32_t m = 0; m < out.mipLevels; ++m) {
+        for (uint32_t m = copyMirrorLevel ? 1 : 0; m < out.mipLevels; ++m) {
             const uint32_t mipSize = std::max(1u, size >> m);
             const PushParams params{.roughness = out.mipLevels > 1 ? float(m) / float(out.mipLevels - 1) : 0.0f,
-                                    .sampleCount = uint32_t(samples),
+                                    .sampleCount = uint32_t(prefilterSamplesForLevel(samples, int(m))),
                                     .sourceFaceSize = float(radiance.extent.width),
                                     .sourceMipCount = float(radiance.mipLevels),
                                     .targetSize = mipSize};
@@ -122,7 +144,7 @@ gpu::Image IblPrecompute::brdfLut(gpu::Context& ctx) {
     pool_.reset();
     vk::raii::DescriptorSets sets(ctx.device(), {.descriptorPool = *pool_, .descriptorSetCount = 1, .pSetLayouts = &*lutSetLayout_});
     const vk::DescriptorImageInfo targetInfo{.imageView = *arrayView, .imageLayout = vk::ImageLayout::eGeneral};
-    ctx.device().updateDescriptorSets({vk::WriteDescriptorSet{.dstSet = *sets[0], .dstBinding = 1, .descriptorCount = 1,
+    ctx.device().updateDescriptorSets({vk::WriteDescriptorSet{.dstSet = *sets[0], .dstBinding = shader::kBindingPrefilterTarget, .descriptorCount = 1,
                                                               .descriptorType = vk::DescriptorType::eStorageImage,
                                                               .pImageInfo = &targetInfo}},
                                       {});
@@ -155,6 +177,7 @@ Cubemap readbackCube(gpu::Context& ctx, const gpu::Image& cube) {
     ctx.submitAndWait([&](const vk::raii::CommandBuffer& cmd) {
         gpu::transition(cmd, cube, vk::ImageLayout::eShaderReadOnlyOptimal, vk::ImageLayout::eTransferSrcOptimal);
         cmd.copyImageToBuffer(*cube.image, vk::ImageLayout::eTransferSrcOptimal, *buffer.buffer, regions);
+        gpu::barrierTransferToHost(cmd);
         gpu::transition(cmd, cube, vk::ImageLayout::eTransferSrcOptimal, vk::ImageLayout::eShaderReadOnlyOptimal);
     });
     for (uint32_t m = 0; m < cube.mipLevels; ++m) {

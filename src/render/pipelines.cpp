@@ -29,6 +29,10 @@ vk::raii::DescriptorSetLayout frameSetLayout(const vk::raii::Device& device) {
         vk::DescriptorSetLayoutBinding{.binding = Bindings::kBrdfLut,
                                        .descriptorType = vk::DescriptorType::eCombinedImageSampler,
                                        .descriptorCount = 1,
+                                       .stageFlags = Stage::eFragment},
+        vk::DescriptorSetLayoutBinding{.binding = Bindings::kLights,
+                                       .descriptorType = vk::DescriptorType::eStorageBuffer,
+                                       .descriptorCount = 1,
                                        .stageFlags = Stage::eFragment}};
     return device.createDescriptorSetLayout({.bindingCount = uint32_t(bindings.size()), .pBindings = bindings.data()});
 }
@@ -92,7 +96,8 @@ Pipelines::Pipelines(const gpu::Context& ctx, vk::SampleCountFlagBits sampleCoun
     skyDesc.depthFormat = kDepthFormat;
     skyDesc.samples = samples;
     skyDesc.cullMode = vk::CullModeFlagBits::eNone;
-    skyDesc.depthTest = false;
+    skyDesc.depthTest = true;  // drawn after opaque geometry at depth 1: only where nothing was drawn
+    skyDesc.depthCompare = vk::CompareOp::eLessOrEqual;
     skyDesc.depthWrite = false;
     sky = gpu::createGraphicsPipeline(device, skyDesc);
 }

@@ -72,10 +72,13 @@ struct LookAt {
 };
 
 // Automatic framing: look at the bounding sphere from +Z, raised 15°, at the distance that fits
-// it (or camera.fill of it, or camera.distance) — documented in docs/scene-format.md.
+// it (or camera.fill of it, or camera.distance) — documented in docs/scene-format.md. The sphere
+// is the scene's framing bounds when set (an animation's, over all its frames), else the visible
+// models' bounds. camera.orbit turns the result about the target afterwards.
 LookAt autoFraming(const LoadedScene& scene, const CameraDesc& desc, float aspect) {
     glm::vec3 lo, hi;
-    if (!sceneBounds(scene, lo, hi)) lo = hi = glm::vec3(0.0f);
+    if (scene.framing) lo = scene.framing->lo, hi = scene.framing->hi;
+    else if (!sceneBounds(scene, lo, hi)) lo = hi = glm::vec3(0.0f);
     LookAt v;
     v.target = (lo + hi) * 0.5f;
     const float radius = std::max(glm::length(hi - lo) * 0.5f, 1e-3f);
@@ -104,6 +107,9 @@ CameraMatrices computeCamera(const LoadedScene& scene, float aspect) {
         const LookAt framing = autoFraming(scene, desc, aspect);
         eye = framing.eye, target = framing.target, up = framing.up;
     }
+    if (desc.orbitDeg != 0.0f)  // about the target, around `up`: +90° takes an eye on +Z to +X
+        eye = target + glm::vec3(glm::rotate(glm::mat4(1.0f), glm::radians(desc.orbitDeg), glm::normalize(up)) *
+                                 glm::vec4(eye - target, 0.0f));
     m.position = eye;
     m.view = glm::lookAtRH(eye, target, up);
     fitDepthRange(scene, eye, m.nearPlane, m.farPlane);
@@ -122,6 +128,7 @@ std::optional<CameraDesc> resolvedLookAt(const LoadedScene& scene, float aspect)
         const LookAt v = autoFraming(scene, desc, aspect);
         out.position = v.eye, out.target = v.target, out.up = v.up;
         out.fovDeg = desc.fovDeg, out.nearPlane = desc.nearPlane, out.farPlane = desc.farPlane;
+        out.orbitDeg = desc.orbitDeg;  // stays a separate field, as for a look-at camera
         return out;
     }
     const CameraMatrices m = fromGltfCamera(scene, aspect);  // validates the camera reference

@@ -3,15 +3,18 @@
 #pragma once
 
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
+#include <nlohmann/json_fwd.hpp>
 
 #include "assets/model.h"
 #include "image/tonemap.h"
+#include "shared/render_modes.h"
 
 namespace pbr {
 
@@ -88,6 +91,7 @@ struct CameraDesc {
     glm::vec3 target{0.0f};
     glm::vec3 up{0.0f, 1.0f, 0.0f};
     float fovDeg = 45.0f;  // vertical
+    float orbitDeg = 0.0f;  // turns the eye about the target around `up` (+: from +Z toward +X)
     float nearPlane = 0.0f, farPlane = 0.0f;  // 0 = derived from the scene bounds
     // Auto mode: how close the framing is. `fill` scales the bounding sphere's size in the frame
     // (1 = it touches the frame's shorter side; unset = a 5% margin, about 0.952); `distance`
@@ -99,15 +103,32 @@ struct CameraDesc {
     std::optional<int> gltfIndex;
 };
 
+// Values are the shaders' codes (shaders/shared/render_modes.h), passed through unchanged.
 enum class IblMode {
-    Importance,  // thesis Algorithm 3: GGX importance sampling at render time
-    SplitSum,    // prefiltered environment + BRDF LUT
-    Off,         // no image-based light
+    Importance = shader::kIblImportance,  // thesis Algorithm 3: GGX importance sampling at render time
+    SplitSum = shader::kIblSplitSum,      // prefiltered environment + BRDF LUT
+    Off = shader::kIblOff,                // no image-based light
 };
 
 enum class DebugView {
-    Final, BaseColor, Normal, Tangent, Uv0, Metallic, Roughness, Occlusion, Emissive,
-    Fresnel, Distribution, Geometry, Diffuse, Specular, Direct, Ibl, Ambient, Depth,
+    Final = shader::kViewFinal,
+    BaseColor = shader::kViewBaseColor,
+    Normal = shader::kViewNormal,
+    Tangent = shader::kViewTangent,
+    Uv0 = shader::kViewUv0,
+    Metallic = shader::kViewMetallic,
+    Roughness = shader::kViewRoughness,
+    Occlusion = shader::kViewOcclusion,
+    Emissive = shader::kViewEmissive,
+    Fresnel = shader::kViewFresnel,
+    Distribution = shader::kViewDistribution,
+    Geometry = shader::kViewGeometry,
+    Diffuse = shader::kViewDiffuse,
+    Specular = shader::kViewSpecular,
+    Direct = shader::kViewDirect,
+    Ibl = shader::kViewIbl,
+    Ambient = shader::kViewAmbient,
+    Depth = shader::kViewDepth,
 };
 
 struct RenderSettings {
@@ -122,8 +143,61 @@ struct RenderSettings {
     DebugView view = DebugView::Final;
     BackgroundKind background = BackgroundKind::Environment;
     glm::vec4 backgroundColor{0.0f, 0.0f, 0.0f, 1.0f};  // linear, for BackgroundKind::Color
-    float ambient = 0.04f;  // constant × albedo × occlusion
+    // Constant ambient × albedo × occlusion; unset = automatic (effectiveAmbient).
+    std::optional<float> ambient;
     bool useGltfLights = true;
+};
+
+// The thesis's ambient constant: its stand-in for the diffuse light it did not integrate.
+constexpr float kThesisAmbient = 0.04f;
+
+// The ambient term in effect: the scene's value if it gives one, else 0 when image-based light
+// supplies diffuse light (adding more would create energy: a white furnace exceeds 1) and the
+// thesis's 0.04 when it does not (render.ibl "off" or render.iblDiffuse false, the thesis's setup).
+float effectiveAmbient(const RenderSettings& render);
+
+// The `animation` block (docs/scene-format.md, Animation): which frames exist and what changes
+// over them. Evaluated per frame by anim/frame_scene.h; nothing here needs a device.
+enum class TrackInterpolation { Step, Linear, Smooth, Ease };  // Smooth = Catmull-Rom
+enum class TurntableSubject { Camera, Models, Environment };
+
+struct TrackKey {
+    float frame = 0.0f;        // fractional frames allowed; "time" keys are stored as time × fps
+    std::vector<float> value;  // one number, or the components of an array value
+};
+
+struct TrackDesc {
+    std::string path;  // a --set path: "models[0].materials.Helmet.roughness"
+    TrackInterpolation interpolation = TrackInterpolation::Linear;
+    std::vector<TrackKey> keys;  // sorted by frame, at least one
+    bool arrayValue = false;     // values written as [..] (else a single number)
+    std::string where;           // "FILE:/animation/tracks/0" for error messages
+};
+
+struct TurntableDesc {
+    TurntableSubject subject = TurntableSubject::Camera;
+    float degrees = 360.0f;  // over `frames`: frame i turns degrees · i / frames
+};
+
+// Plays a glTF file's animations: `name` or `index`, or every animation of the model when neither.
+struct GltfAnimationRef {
+    int model = 0;
+    std::optional<std::string> name;
+    std::optional<int> index;
+    std::string where;
+};
+
+struct AnimationDesc {
+    bool present = false;      // the scene has an animation block
+    std::optional<int> frames; // absent: the glTF clips' length at fps (else 1)
+    float fps = 24.0f;
+    std::optional<TurntableDesc> turntable;
+    std::vector<TrackDesc> tracks;
+    std::vector<GltfAnimationRef> gltf;
+    // What tracks edit: the scene document (after --set) without its animation block, and the
+    // search paths it was resolved with.
+    std::shared_ptr<const nlohmann::json> document;
+    std::vector<std::filesystem::path> searchPaths;
 };
 
 struct Scene {
@@ -134,6 +208,7 @@ struct Scene {
     EnvironmentDesc environment;
     CameraDesc camera;
     RenderSettings render;
+    AnimationDesc animation;
     std::vector<std::filesystem::path> outputs;  // default outputs; command-line -o wins
 };
 

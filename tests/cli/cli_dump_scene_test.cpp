@@ -1,5 +1,6 @@
 // --dump-scene writes the camera a render would use (automatic and glTF cameras resolved to
-// look-at) and the -o outputs; the dump renders the same image. camera.fill / camera.distance.
+// look-at, camera.orbit kept) and the -o outputs; the dump renders the same image. camera.fill /
+// camera.distance.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -128,6 +129,24 @@ TEST(CliDumpScene, GltfCameraBecomesItsLookAt) {
     const pbr::Image b = pbr::readImage(dir / "b.exr");
     const auto [lo, hi] = std::minmax_element(b.pixels.begin(), b.pixels.end());
     EXPECT_GT(*hi - *lo, 0.05f) << "the triangle must be in view, not only the environment";
+}
+
+TEST(CliDumpScene, OrbitOfTheAutomaticCameraIsKept) {
+    const auto dir = freshTempDir("dumporbit");
+    std::ofstream(dir / "orbit.json") << R"({"version": 1,
+      "models": [{"builtin": "sphere"}, {"builtin": "sphere", "transform": {"translation": [1.5, 0, 0]}}],
+      "camera": {"orbit": 70}, "render": {"width": 16, "height": 16, "msaa": 1, "ibl": "off"}})";
+    const json d = dump(quoted(dir / "orbit.json"));
+    EXPECT_EQ(d["camera"]["orbit"], 70.0) << d["camera"];
+    ASSERT_TRUE(d["camera"].contains("position")) << d["camera"];
+    std::ofstream(dir / "dumped.json") << d.dump(2);
+    for (const char* name : {"orbit", "dumped"})
+        ASSERT_EQ(runPbrender("render " + quoted(dir / (name + std::string(".json"))) + " -o " +
+                              quoted(dir / (name + std::string(".exr"))))
+                      .exitCode,
+                  0);
+    EXPECT_LE(maxDifference(dir / "orbit.exr", dir / "dumped.exr"), 1e-3f)
+        << "the dumped scene renders what the scene renders";
 }
 
 }  // namespace

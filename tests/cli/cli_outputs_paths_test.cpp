@@ -1,5 +1,6 @@
 // Output handling through the executable: folders created, parents that are files, every output
-// checked before rendering, provenance in the metadata, warnings for flags that change nothing.
+// checked before rendering (also frame patterns and every scene of a call), provenance in the
+// metadata (also per frame), warnings for flags that change nothing.
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
@@ -23,6 +24,21 @@ std::string quoted(const fs::path& p) {
 std::string metadata(const fs::path& image, const std::string& key) {
     auto in = OIIO::ImageInput::open(image.string());
     return in ? in->spec().get_string_attribute(key) : "";
+}
+
+// 3 frames of a camera turntable with a dimming light; `output` is the scene's own, if given.
+std::string animatedScene(const fs::path& output = {}) {
+    return R"({"version": 1, "models": [{"builtin": "sphere"}],
+      "lights": [{"type": "point", "position": [2, 2, 3], "intensity": 2}],
+      "render": {"width": 16, "height": 16, "msaa": 1, "ibl": "off"},)" +
+           (output.empty() ? "" : R"("output": [")" + output.string() + R"("],)") +
+           R"("animation": {"frames": 3, "turntable": {"rotate": "camera", "degrees": 90},
+        "tracks": [{"path": "lights[0].intensity", "keys": [[0, 2], [2, 0.5]]}]}})";
+}
+
+fs::path writeFile(const fs::path& path, const std::string& text) {
+    std::ofstream(path) << text;
+    return path;
 }
 
 TEST(CliOutputPaths, MissingOutputFoldersAreCreated) {
@@ -133,6 +149,61 @@ TEST(CliOutputPaths, VerbosePrintsResolvedPathsAndTimings) {
     // -v after the subcommand works too.
     EXPECT_TRUE(
         contains(runPbrender(kSmall + "-v -o " + quoted(dir / "b.png")).err, "model 0: builtin"));
+}
+
+TEST(CliOutputPaths, FramePatternFoldersAreCreated) {
+    const auto dir = freshTempDir("patterndirs");
+    const fs::path a = writeFile(dir / "a.json", animatedScene());
+    const fs::path b = writeFile(dir / "b.json", animatedScene());
+    const RunResult r = runPbrender("render " + quoted(a) + " " + quoted(b) + " -o " +
+                                    quoted(dir / "x" / "{scene}" / "y" / "f_####.png"));
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    for (const char* stem : {"a", "b"})
+        for (const char* frame : {"0000", "0001", "0002"})
+            EXPECT_TRUE(
+                fs::is_regular_file(dir / "x" / stem / "y" / ("f_" + std::string(frame) + ".png")))
+                << stem << " " << frame;
+}
+
+TEST(CliOutputPaths, PatternUnderAFileFailsBeforeAnyFrameOfAnySceneRenders) {
+    const auto dir = freshTempDir("patternparentfile");
+    writeFile(dir / "out", "a file");
+    const fs::path anim = writeFile(dir / "anim.json", animatedScene());
+    const fs::path first =
+        writeFile(dir / "first.json", animatedScene(dir / "good" / "1_####.png"));
+    const fs::path second =
+        writeFile(dir / "second.json", animatedScene(dir / "out" / "2_####.png"));
+    // Two outputs of one scene; two scenes whose second has the bad output.
+    for (const std::string& args : {quoted(anim) + " -o " + quoted(dir / "good" / "f_####.png") +
+                                        " -o " + quoted(dir / "out" / "f_####.exr"),
+                                    quoted(first) + " " + quoted(second)}) {
+        const RunResult r = runPbrender("render " + args);
+        EXPECT_EQ(r.exitCode, 2) << r.err;
+        EXPECT_TRUE(contains(r.err, "'" + (dir / "out").string() + "' is a file, not a folder"))
+            << r.err;
+        EXPECT_FALSE(fs::exists(dir / "good")) << "nothing is written: " << args;
+    }
+}
+
+TEST(CliOutputPaths, EachFrameRecordsTheCommandThatReproducesIt) {
+    const auto dir = freshTempDir("frameprovenance");
+    const fs::path scene = writeFile(dir / "anim.json", animatedScene());
+    const RunResult r =
+        runPbrender("render " + quoted(scene) + " --set camera.fov=40 --width 12 -o " +
+                    quoted(dir / "f_####.exr"));
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const fs::path frame1 = dir / "f_0001.exr";
+    EXPECT_EQ(metadata(frame1, "pbrender:frame"), "1");
+    const std::string command = metadata(frame1, "pbrender:command");
+    EXPECT_TRUE(contains(command, " --set camera.fov=40 --width 12 --frame 1")) << command;
+    EXPECT_EQ(metadata(frame1, "pbrender:sets"), R"(["camera.fov=40","render.width=12"])");
+    // The recorded command renders that frame alone: frame 1's pixels, not frame 0's.
+    const RunResult again = runPbrender(command.substr(std::string("pbrender ").size()) + " -o " +
+                                        quoted(dir / "again.exr"));
+    ASSERT_EQ(again.exitCode, 0) << again.err;
+    const auto pixels = [&](const char* name) { return pbr::readImage(dir / name).pixels; };
+    EXPECT_EQ(pixels("f_0001.exr"), pixels("again.exr"));
+    EXPECT_NE(pixels("f_0000.exr"), pixels("again.exr"));
 }
 
 }  // namespace

@@ -56,6 +56,25 @@ TEST(Lights, DisabledLightsGiveABlackSphere) {
     EXPECT_EQ(maxRgb(dark), 0.0f);
 }
 
+// Every light counts, not only the first 16: sixteen lights behind the sphere, and a 17th (and a
+// 40th) in front, which alone light the side the camera sees.
+TEST(Lights, LightsBeyondTheSixteenthShine) {
+    pbr::Scene scene = darkSphereScene();
+    for (int i = 0; i < 16; ++i) scene.lights.push_back(pointLight({float(i % 4) - 1.5f, float(i / 4) - 1.5f, -6.0f}));
+    scene.lights.push_back(pointLight({0.0f, 0.0f, 6.0f}, 1.0f, 5.0f));
+    const float front = centrePixel(render(scene)).r;
+
+    pbr::Scene only = darkSphereScene();
+    only.lights = {pointLight({0.0f, 0.0f, 6.0f}, 1.0f, 5.0f)};
+    const float expected = centrePixel(render(only)).r;
+    EXPECT_GT(expected, 0.1f);
+    EXPECT_NEAR(front, expected, 1e-5f * expected) << "light 17 was dropped";
+
+    while (scene.lights.size() < 40) scene.lights.push_back(pointLight({0.0f, 0.0f, -6.0f}));
+    scene.lights.push_back(pointLight({0.0f, 0.0f, 6.0f}, 1.0f, 5.0f));  // the 41st, in front too
+    EXPECT_NEAR(centrePixel(render(scene)).r, 2.0f * expected, 1e-5f * expected) << "light 41 was dropped";
+}
+
 TEST(Lights, DirectionalLightDoesNotFallOffWithDistance) {
     pbr::Scene scene = darkSphereScene();
     pbr::LightDesc sun;
@@ -211,6 +230,35 @@ TEST(Lights, GltfLightsAreUsedOnlyWhenEnabled) {
     const pbr::Image off = render(scene);
     EXPECT_GT(coveredPixels(off), 1000);
     EXPECT_EQ(maxRgb(off), 0.0f) << "gltfLights false must ignore the file's lights";
+}
+
+// KHR_lights_punctual's spot falloff is the squared linear ramp of cos θ between the cones
+// (the extension's reference code: t = saturate((cos θ − cos outer)/(cos inner − cos outer)), t²).
+// A spot 2 units in front of the sphere, turned by θ about +Y, lights the centre point (0, 0, 1) at
+// θ off its axis; against θ = 0 (fully inside) only the cone factor changes.
+TEST(Lights, GltfSpotFalloffIsTheSquaredLinearRamp) {
+    auto spotGltf = [](float turn) {
+        const std::string q = "[0," + std::to_string(std::sin(turn / 2)) + ",0," + std::to_string(std::cos(turn / 2)) + "]";
+        return writeFile(testDir(), "spot.gltf",
+                         R"({"asset":{"version":"2.0"},"extensionsUsed":["KHR_lights_punctual"],
+                             "extensions":{"KHR_lights_punctual":{"lights":[{"type":"spot","intensity":8,
+                               "spot":{"innerConeAngle":0.1,"outerConeAngle":0.3}}]}},
+                             "nodes":[{"translation":[0,0,3],"rotation":)" + q + R"(,
+                                       "extensions":{"KHR_lights_punctual":{"light":0}}}],
+                             "scenes":[{"nodes":[0]}],"scene":0})");
+    };
+    auto centreFor = [&](float turn) {
+        pbr::Scene scene = darkSphereScene();
+        scene.models.push_back(gltfModel(spotGltf(turn)));
+        return centrePixel(render(scene)).r;
+    };
+    const float full = centreFor(0.0f);
+    EXPECT_NEAR(full, headOnRadiance(2.0f), 0.01f * headOnRadiance(2.0f));
+    for (float turn : {0.15f, 0.2f, 0.27f}) {
+        const double t = (std::cos(double(turn)) - std::cos(0.3)) / (std::cos(0.1) - std::cos(0.3));
+        EXPECT_NEAR(centreFor(turn) / full, t * t, 2e-3) << "θ = " << turn << " rad";
+    }
+    EXPECT_EQ(centreFor(0.31f), 0.0f) << "outside the outer cone";
 }
 
 // docs/scene-format.md: "visible: false keeps the model (e.g. for its camera or lights) but does
