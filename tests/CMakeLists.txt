@@ -15,6 +15,7 @@ function(pbr_test_suite name)
     PBR_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     PBR_BINARY_DIR="${CMAKE_BINARY_DIR}"
     PBR_TEST_ASSET_ROOT="${PBRENDER_ASSET_ROOT_NORMAL}"
+    PBR_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
     PBRENDER_EXE="$<TARGET_FILE:pbrender>")
   if(ARG_NEEDS_EXE)  # runs the pbrender executable in subprocesses
     add_dependencies(test_${name} pbrender)
@@ -26,7 +27,7 @@ endfunction()
 
 pbr_test_suite(core    DEPS pbr_core)
 pbr_test_suite(image   DEPS pbr_image)
-pbr_test_suite(compare DEPS pbr_compare pbr_cli)
+pbr_test_suite(compare DEPS pbr_compare pbr_cli NEEDS_EXE)
 pbr_test_suite(assets  DEPS pbr_assets)
 pbr_test_suite(scene   DEPS pbr_scene)
 pbr_test_suite(shading DEPS pbr_core glm::glm)
@@ -37,3 +38,16 @@ pbr_test_suite(cli     DEPS pbr_cli LABELS gpu NEEDS_EXE)
 
 # Golden-image regression (golden/cases.json, docs/golden-tests.md): ctest -L golden
 add_subdirectory(golden)
+
+# cmake --install into a DESTDIR, the man page and completions, the Debian package (CPack).
+add_test(NAME install.destdir-man-completions-deb
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${CMAKE_BINARY_DIR}
+                 ${CMAKE_BINARY_DIR}/install-test)
+set_tests_properties(install.destdir-man-completions-deb PROPERTIES LABELS "install" TIMEOUT 300)
+
+# The CI job example of docs/ci.md, run against two goldens of this repository.
+add_test(NAME install.ci-example
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/ci_example_test.sh $<TARGET_FILE:pbrender> ${CMAKE_SOURCE_DIR}
+                 ${CMAKE_BINARY_DIR}/ci-example-test)
+set_tests_properties(install.ci-example PROPERTIES LABELS "install;gpu" TIMEOUT 300
+                     ENVIRONMENT "PBRENDER_ASSET_ROOT=${PBRENDER_ASSET_ROOT_NORMAL}")

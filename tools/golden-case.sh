@@ -212,10 +212,15 @@ else
     echo "new golden" >"$out/summary.txt"
 fi
 mkdir -p "$golden_dir"
-cp "$candidate" "$golden.tmp" && mv "$golden.tmp" "$golden" || exit 2
-if [[ "$output" == exr ]]; then
-    cp "$out/preview.png" "$golden_dir/$case_name.png.tmp" && mv "$golden_dir/$case_name.png.tmp" "$golden_dir/$case_name.png" || exit 2
-fi
+# A golden keeps the render's metadata except pbrender:commit, which changes with every commit
+# while the pixels do not. oiiotool copies the pixels as they are (alpha left unassociated).
+install_golden() {  # install_golden SOURCE TARGET
+    local tmp="$(dirname "$2")/.tmp-$$-$(basename "$2")"
+    oiiotool --iconfig oiio:UnassociatedAlpha 1 --nosoftwareattrib "$1" --eraseattrib pbrender:commit \
+        -o "$tmp" && mv "$tmp" "$2" || { rm -f "$tmp"; exit 2; }
+}
+install_golden "$candidate" "$golden"
+[[ "$output" == exr ]] && install_golden "$out/preview.png" "$golden_dir/$case_name.png"
 
 json_str() {  # JSON string literal of $1
     local s="${1//\\/\\\\}"

@@ -10,10 +10,12 @@
 #include "anim/frame_scene.h"
 #include "anim/frame_set.h"
 #include "cli/aov.h"
+#include "cli/batch_outputs.h"
 #include "cli/batch_stats.h"
 #include "cli/frame_encoder.h"
 #include "cli/outputs.h"
 #include "cli/progress.h"
+#include "cli/render_report.h"
 #include "cli/video_pipe.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -79,56 +81,6 @@ BatchPlan planFromArgs(const RenderArgs& a) {
     return plan;
 }
 
-// Outputs of one scene: -o (with {scene} when there are several scenes) or the scene's own list.
-std::vector<fs::path> outputsFor(const RenderArgs& a, const Scene& scene, size_t sceneCount) {
-    std::vector<fs::path> outputs(a.outputs.begin(), a.outputs.end());
-    if (outputs.empty()) return scene.outputs;
-    if (sceneCount > 1)
-        for (const fs::path& o : outputs)
-            if (o.string().find("{scene}") == std::string::npos)
-                throw InputError(
-                    o.string(),
-                    "with several scenes every -o needs {scene} (the scene file's name) "
-                    "so the scenes do not overwrite each other, e.g. out/{scene}_####.png; "
-                    "or leave -o out and use each scene's \"output\"");
-    return outputs;
-}
-
-std::vector<fs::path> framePaths(const std::vector<fs::path>& patterns, int frame,
-                                 const std::string& stem) {
-    std::vector<fs::path> paths;
-    for (const fs::path& p : patterns) paths.push_back(anim::expandPattern(p, frame, stem));
-    return paths;
-}
-
-bool allExist(const std::vector<fs::path>& paths) {
-    std::error_code ec;
-    for (const fs::path& p : paths)
-        if (!fs::is_regular_file(p, ec)) return false;
-    return !paths.empty();
-}
-
-// Checks the outputs of a scene before any work: patterns when several frames, extensions,
-// writable folders (a pattern's folder is created).
-void checkSceneOutputs(const std::vector<fs::path>& patterns, const std::vector<int>& frames,
-                       const std::string& stem) {
-    for (const fs::path& p : patterns) {
-        anim::checkPattern(p);
-        if (frames.size() > 1 && !anim::hasFramePlaceholder(p))
-            throw InputError(p.string(),
-                             "rendering " + std::to_string(frames.size()) +
-                                 " frames needs a frame-number pattern in every output name, e.g. "
-                                 "frames/helmet_####.png (#### = the zero-padded frame number; "
-                                 "%04d also works)");
-        if (anim::hasFramePlaceholder(p)) {
-            const fs::path folder = anim::expandPattern(p, 0, stem).parent_path();
-            std::error_code ec;
-            if (!folder.empty()) fs::create_directories(folder, ec);
-        }
-    }
-    if (!frames.empty()) checkOutputs(framePaths(patterns, frames.front(), stem));
-}
-
 class BatchRunner {
   public:
     BatchRunner(const RenderArgs& args, BatchPlan plan) : a_(args), plan_(std::move(plan)) {}
@@ -158,11 +110,7 @@ void BatchRunner::runScene(const Scene& scene, double parseMs, size_t sceneCount
     RenderStats setup;
     setup.add("parse", parseMs);
     const std::vector<fs::path> patterns = outputsFor(a_, scene, sceneCount);
-    if (patterns.empty())
-        throw InputError(
-            "no output file: give -o FILE.png and/or -o FILE.exr, or list files in the scene's "
-            "\"output\"");
-    if (!a_.statsFile.empty()) checkWritable(a_.statsFile);
+    logResolvedRender(scene, patterns, plan_.cacheDir, sceneOptions(a_));
 
     Renderer& r = renderer(setup);
     r.checkSupported(scene.render);
@@ -170,9 +118,8 @@ void BatchRunner::runScene(const Scene& scene, double parseMs, size_t sceneCount
     const anim::FrameEvaluator evaluator(loaded);
     const std::vector<int> frames =
         anim::selectFrames(plan_.range, evaluator.frameCount(), plan_.shard);
-    checkSceneOutputs(patterns, frames, stem);
+    prepareSceneOutputs(patterns, frames, stem);
     const fs::path video = a_.video.empty() ? fs::path() : anim::expandPattern(a_.video, 0, stem);
-    if (!video.empty()) checkWritable(video);
 
     OutputSettings settings;
     settings.exr.fullFloat = a_.fullFloat;
@@ -181,6 +128,9 @@ void BatchRunner::runScene(const Scene& scene, double parseMs, size_t sceneCount
                          {"pbrender:device", r.device().name},
                          {"pbrender:driver", r.device().driverInfo},
                          {"pbrender:scene", label}};
+    // What reproduces an image: the overrides, and for a frame of an animation its number.
+    const RenderProvenance provenance{label, a_.sets, shortcutOverrides(a_), provenanceArgs(a_)};
+    addProvenance(settings.metadata, provenance);
 
     std::mutex recordsMutex;
     std::vector<FrameRecord> records(frames.size());
@@ -237,7 +187,13 @@ void BatchRunner::runScene(const Scene& scene, double parseMs, size_t sceneCount
         job.outputs = framePaths(patterns, f, stem);
         job.settings = settings;
         job.settings.display = display;
-        if (scene.animation.present) job.settings.metadata["pbrender:frame"] = std::to_string(f);
+        if (scene.animation.present) {
+            job.settings.metadata["pbrender:frame"] = std::to_string(f);
+            RenderProvenance frameProvenance = provenance;
+            frameProvenance.moreArgs.insert(frameProvenance.moreArgs.end(),
+                                            {"--frame", std::to_string(f)});
+            addProvenance(job.settings.metadata, frameProvenance);
+        }
         if (a_.skipExisting && allExist(job.outputs)) {
             rec.skipped = true;
             job.skipped = true;
@@ -315,14 +271,17 @@ void BatchRunner::runScene(const Scene& scene, double parseMs, size_t sceneCount
             const RenderStats& st = records.front().stages;
             line.width = st.width, line.height = st.height, line.msaa = st.msaa,
             line.triangles = st.triangles;
-            line.drawCalls = st.drawCalls, line.iblCache = st.iblCache;
+            line.drawCalls = st.drawCalls, line.iblCache = st.iblCache, line.device = st.device;
             log::info(line.summaryLine());
+            logStageTimings(line);
         }
         for (const fs::path& p : framePaths(patterns, frames.empty() ? 0 : frames.front(), stem))
             log::info((records.empty() || records.front().skipped ? "exists, skipped " : "wrote ") +
                       p.string());
     } else {
         log::info(label + ": " + batchSummary(sceneStats, wall));
+        setup.device = r.device().name;
+        logStageTimings(setup);  // -v: the set-up; the summary has the per-frame medians
         for (const fs::path& p : patterns)
             log::info("wrote " + anim::expandPattern(p, frames.front(), stem).string() + " ... " +
                       anim::expandPattern(p, frames.back(), stem).filename().string());
@@ -345,13 +304,26 @@ int runBatch(const RenderArgs& a) {
         scenes.emplace_back(std::move(scene), msBetween(start, Clock::now()));
     }
     if (a.dumpScene) {
-        for (const auto& [scene, ms] : scenes)
-            std::printf("%s\n", sceneToJson(scene).dump(2).c_str());
+        for (const auto& [scene, ms] : scenes) {
+            std::vector<std::string> outputs;
+            if (!a.outputs.empty())
+                for (const fs::path& o : outputsFor(a, scene, scenes.size()))
+                    outputs.push_back(withSceneName(o, sceneStem(scene)));
+            dumpResolvedScene(scene, outputs);
+        }
         return kExitOk;
     }
     if (!a.video.empty() && scenes.size() > 1 && a.video.find("{scene}") == std::string::npos)
         throw InputError(a.video,
                          "with several scenes the video name needs {scene}, e.g. out/{scene}.mp4");
+    // Every output of every scene is checked before the first frame renders.
+    std::vector<fs::path> allOutputs;
+    for (const auto& [scene, ms] : scenes) {
+        checkSceneOutputsEarly(a, scene, scenes.size());
+        for (const fs::path& o : outputsFor(a, scene, scenes.size())) allOutputs.push_back(o);
+    }
+    if (!a.statsFile.empty()) checkWritable(a.statsFile);
+    warnUnusedDisplaySettings(allOutputs, a.sets, shortcutOverrides(a));
     BatchRunner runner(a, std::move(plan));
     for (const auto& [scene, ms] : scenes) runner.runScene(scene, ms, scenes.size());
     if (!a.statsFile.empty()) writeStatsFile(a.statsFile, runner.stats());

@@ -20,7 +20,7 @@ Command registerRenderCommand(CLI::App& parent) {
                     "Output file, repeatable; by extension: .exr linear radiance (half; --float for 32-bit), "
                     ".png 8-bit sRGB after exposure and tone mapping. For several frames a pattern: "
                     "frames/helmet_####.png (#### = zero-padded frame number, %04d also accepted); "
-                    "{scene} = the scene file's name");
+                    "{scene} = the scene file's name; missing folders are created");
     sub->add_option("--set", args->sets, "Override a scene value, repeatable: PATH=VALUE, e.g. camera.fov=30");
     sub->add_option("--search-path", args->searchPaths, "Extra folder to resolve relative scene paths in, repeatable");
     sub->add_option("--width", args->width, "Image width in pixels (render.width)");
@@ -40,7 +40,9 @@ Command registerRenderCommand(CLI::App& parent) {
     sub->add_option("--device", args->device, "Vulkan device: INDEX or NAME-SUBSTRING (see 'pbrender info')");
     sub->add_flag("--validate", args->validate, "Enable Vulkan validation; any validation message fails the render");
     sub->add_flag("--float", args->fullFloat, "Write EXR as 32-bit float instead of half");
-    sub->add_flag("--dump-scene", args->dumpScene, "Print the fully resolved scene as JSON on stdout and exit");
+    sub->add_flag("--dump-scene", args->dumpScene,
+                  "Print the resolved scene as JSON on stdout and exit: every default, the camera "
+                  "as look-at, the -o outputs");
     sub->add_option("--stats", args->statsFile,
                     "Write timings and counts as JSON: set-up stages, and per frame render/readback/encode/wait");
     sub->add_option("--aov", args->aov,

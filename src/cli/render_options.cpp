@@ -1,37 +1,56 @@
 #include "cli/render_options.h"
 
+#include <charconv>
 #include <nlohmann/json.hpp>
 
+#include "core/json_text.h"
 #include "scene/scene_json.h"
 
 namespace pbr::cli {
-namespace {
 
-void addShortcut(std::vector<std::string>& sets, const char* key, const std::string& value) {
-    sets.push_back(std::string("render.") + key + "=" + value);
+std::vector<FlagOverride> shortcutOverrides(const RenderArgs& a) {
+    std::vector<FlagOverride> flags;
+    auto add = [&](const char* flag, const char* key, const std::string& text,
+                   const std::string& json) {
+        flags.push_back({flag, text, std::string("render.") + key + "=" + json});
+    };
+    if (a.width) add("--width", "width", std::to_string(*a.width), std::to_string(*a.width));
+    if (a.height) add("--height", "height", std::to_string(*a.height), std::to_string(*a.height));
+    if (a.msaa) add("--msaa", "msaa", std::to_string(*a.msaa), std::to_string(*a.msaa));
+    if (a.samples)
+        add("--samples", "samples", std::to_string(*a.samples), std::to_string(*a.samples));
+    if (a.exposure) {
+        char text[32];
+        *std::to_chars(text, text + sizeof text - 1, *a.exposure).ptr = '\0';  // shortest: "1.5"
+        add("--exposure", "exposure", text, text);
+    }
+    if (!a.tonemap.empty())
+        add("--tonemap", "tonemap", a.tonemap, dumpJson(nlohmann::json(a.tonemap)));
+    if (!a.ibl.empty()) add("--ibl", "ibl", a.ibl, dumpJson(nlohmann::json(a.ibl)));
+    if (!a.view.empty()) add("--view", "view", a.view, dumpJson(nlohmann::json(a.view)));
+    if (!a.quality.empty()) add("--quality", "quality", a.quality, dumpJson(nlohmann::json(a.quality)));
+    if (a.supersample)
+        add("--supersample", "supersample", std::to_string(*a.supersample), std::to_string(*a.supersample));
+    return flags;
 }
 
-std::vector<std::string> allSets(const RenderArgs& a) {
-    std::vector<std::string> sets = a.sets;
-    if (a.width) addShortcut(sets, "width", std::to_string(*a.width));
-    if (a.height) addShortcut(sets, "height", std::to_string(*a.height));
-    if (a.msaa) addShortcut(sets, "msaa", std::to_string(*a.msaa));
-    if (a.samples) addShortcut(sets, "samples", std::to_string(*a.samples));
-    if (a.exposure) addShortcut(sets, "exposure", nlohmann::json(*a.exposure).dump());
-    if (!a.tonemap.empty()) addShortcut(sets, "tonemap", nlohmann::json(a.tonemap).dump());
-    if (!a.ibl.empty()) addShortcut(sets, "ibl", nlohmann::json(a.ibl).dump());
-    if (!a.view.empty()) addShortcut(sets, "view", nlohmann::json(a.view).dump());
-    if (!a.quality.empty()) addShortcut(sets, "quality", nlohmann::json(a.quality).dump());
-    if (a.supersample) addShortcut(sets, "supersample", std::to_string(*a.supersample));
-    return sets;
+SceneLoadOptions sceneOptions(const RenderArgs& a) {
+    SceneLoadOptions options;
+    options.sets = a.sets;
+    options.flags = shortcutOverrides(a);
+    for (const auto& p : a.searchPaths) options.searchPaths.emplace_back(p);
+    return options;
 }
 
-}  // namespace
+std::vector<std::string> provenanceArgs(const RenderArgs& a) {
+    std::vector<std::string> args;
+    if (!a.aov.empty()) args.insert(args.end(), {"--aov", a.aov});
+    if (a.fullFloat) args.push_back("--float");
+    return args;
+}
 
 Scene resolveScene(const RenderArgs& a, const std::string& sceneFile) {
-    SceneLoadOptions options;
-    options.sets = allSets(a);
-    for (const auto& p : a.searchPaths) options.searchPaths.emplace_back(p);
+    const SceneLoadOptions options = sceneOptions(a);
     if (sceneFile.empty()) return applySetsToScene(defaultScene(), options);
     return loadSceneFile(sceneFile, options);
 }

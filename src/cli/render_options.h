@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "scene/scene.h"
+#include "scene/scene_json.h"
 
 namespace pbr::cli {
 
@@ -35,6 +36,17 @@ struct RenderArgs {
     std::string video;      // --video FILE.mp4
     int progressEvery = 1;  // plain progress: a line per N frames
 };
+
+// The shortcut flags (--width, --tonemap, ...) as overrides that keep their flag, so errors name
+// `--tonemap filmic`; applied after the --sets.
+std::vector<FlagOverride> shortcutOverrides(const RenderArgs& args);
+
+// How scenes are resolved: --set values, the shortcut flags and --search-path folders.
+SceneLoadOptions sceneOptions(const RenderArgs& args);
+
+// Arguments besides the scene's overrides that change what the output files hold (--aov,
+// --float): recorded in the image metadata with the overrides.
+std::vector<std::string> provenanceArgs(const RenderArgs& args);
 
 // The scene of one positional argument ("" = the built-in default) with --set and the shortcuts
 // applied. Throws SceneError.

@@ -2,6 +2,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/json_text.h"
 #include "image/image_io.h"
 #include "scene/scene_parse_parts.h"
 
@@ -15,8 +16,8 @@ constexpr int kFormatVersion = 1;
 const std::vector<std::string> kTopKeys = {"version", "description", "models",      "lights",
                                            "environment", "ambient", "gltfLights", "camera",
                                            "render",  "output", "animation"};
-const std::vector<std::string> kCameraKeys = {"position", "target", "up",   "fov",
-                                              "near",     "far",    "gltf", "model", "orbit"};
+const std::vector<std::string> kCameraKeys = {
+    "position", "target", "up", "fov", "near", "far", "gltf", "model", "orbit", "fill", "distance"};
 const std::vector<std::string> kRenderKeys = {
     "width",      "height",       "msaa",        "ibl",        "samples",           "iblDiffuse",
     "prefilterSamples", "exposure", "tonemap",   "view",       "background",        "quality",
@@ -26,7 +27,8 @@ const std::vector<std::string> kRenderKeys = {
 void parseGltfCamera(ObjectReader& r, CameraDesc& c, const std::vector<ModelDesc>& models) {
     Diagnostics& d = r.diag;
     c.mode = CameraMode::Gltf;
-    for (const char* key : {"position", "target", "up", "fov", "near", "far", "orbit"})
+    for (const char* key :
+         {"position", "target", "up", "fov", "near", "far", "orbit", "fill", "distance"})
         if (r.get(key)) d.error(r.at(key), "'" + std::string(key) + "' cannot be combined with 'gltf' "
                                            "(the glTF camera defines it)");
     const json& g = *r.get("gltf");
@@ -64,14 +66,6 @@ void parseOutputs(ParseContext& ctx, const json& v, const std::string& ptr,
     }
 }
 
-// nlohmann's message without its "[json.exception...] parse error at line L, column C: " prefix,
-// which we replace with FILE:LINE:COL computed from the byte offset.
-std::string parseErrorText(const std::string& what) {
-    const size_t start = what.find("parse error");
-    const size_t colon = what.find(": ", start == std::string::npos ? 0 : start);
-    return colon == std::string::npos ? what : what.substr(colon + 2);
-}
-
 }  // namespace
 
 CameraDesc parseCamera(ParseContext& ctx, const json& v, const std::string& ptr,
@@ -103,6 +97,15 @@ CameraDesc parseCamera(ParseContext& ctx, const json& v, const std::string& ptr,
         else if (glm::length(glm::cross(glm::normalize(view), glm::normalize(c.up))) < 1e-4f)
             d.error(r.get("up") ? r.at("up") : r.ptr, "up is parallel to the viewing direction");
     }
+    for (const char* key : {"fill", "distance"})
+        if (lookAt && r.get(key))
+            d.error(r.at(key), "'" + std::string(key) +
+                                   "' is for the automatic camera; a look-at camera "
+                                   "has its own position");
+    if (r.get("fill") && r.get("distance"))
+        d.error(r.at("distance"), "give 'fill' or 'distance', not both");
+    r.number("fill", c.fill, kPositive);
+    r.number("distance", c.distance, kPositive);
     r.number("fov", c.fovDeg, Range{0.0, 180.0, true, true});
     r.number("orbit", c.orbitDeg, Range{-36000.0, 36000.0});
     r.number("near", c.nearPlane, kNonNegative);
@@ -158,7 +161,14 @@ void parseRender(ParseContext& ctx, const json& v, const std::string& ptr, Rende
 }
 
 Scene parseScene(const json& doc, const fs::path& sourceFile, const SceneLoadOptions& options) {
-    ParseContext ctx{Diagnostics{displayName(sourceFile), {}}, searchRoots(sourceFile, options), {}};
+    return parseSceneDocument(doc, sourceFile, options, {});
+}
+
+Scene parseSceneDocument(const json& doc, const fs::path& sourceFile,
+                         const SceneLoadOptions& options,
+                         const std::vector<AppliedOverride>& overrides) {
+    ParseContext ctx{
+        Diagnostics{displayName(sourceFile), {}, overrides}, searchRoots(sourceFile, options), {}};
     ctx.sceneDir = ctx.roots.front().dir;
     Scene scene;
     if (!sourceFile.empty()) scene.sourceFile = absoluteNormal(sourceFile);
@@ -216,23 +226,12 @@ Scene loadSceneFile(const fs::path& file, const SceneLoadOptions& options) {
 
     json doc;
     try {
-        doc = json::parse(text, nullptr, true, /*ignore_comments=*/true);
-    } catch (const json::parse_error& e) {
-        // e.byte is 1-based: the position of the character that could not be read.
-        const LineColumn lc = lineColumn(text, e.byte > 0 ? e.byte - 1 : 0);
-        throw SceneError({{name + ":" + std::to_string(lc.line) + ":" + std::to_string(lc.column),
-                           parseErrorText(e.what()), false}});
+        doc = parseJsonText(text, name, {.allowComments = true});
+    } catch (const JsonTextError& e) {
+        throw SceneError({{e.where(), e.problem(), false}});
     }
-    std::vector<SceneProblem> setProblems;
-    for (const std::string& set : options.sets) {
-        try {
-            applySetOverride(doc, set);
-        } catch (const InputError& e) {
-            setProblems.push_back({name, e.what(), false});
-        }
-    }
-    if (!setProblems.empty()) throw SceneError(setProblems);
-    return parseScene(doc, file, options);
+    const std::vector<AppliedOverride> applied = applyOverrides(doc, options);
+    return parseSceneDocument(doc, file, options, applied);
 }
 
 }  // namespace pbr

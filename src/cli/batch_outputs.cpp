@@ -1,0 +1,69 @@
+#include "cli/batch_outputs.h"
+
+#include "anim/frame_set.h"
+#include "cli/outputs.h"
+#include "core/atomic_file.h"
+#include "core/error.h"
+
+namespace pbr::cli {
+
+namespace fs = std::filesystem;
+
+std::vector<fs::path> outputsFor(const RenderArgs& a, const Scene& scene, size_t sceneCount) {
+    std::vector<fs::path> outputs(a.outputs.begin(), a.outputs.end());
+    if (outputs.empty()) return scene.outputs;
+    if (sceneCount > 1)
+        for (const fs::path& o : outputs)
+            if (o.string().find("{scene}") == std::string::npos)
+                throw InputError(
+                    o.string(),
+                    "with several scenes every -o needs {scene} (the scene file's name) "
+                    "so the scenes do not overwrite each other, e.g. out/{scene}_####.png; "
+                    "or leave -o out and use each scene's \"output\"");
+    return outputs;
+}
+
+std::vector<fs::path> framePaths(const std::vector<fs::path>& patterns, int frame,
+                                 const std::string& stem) {
+    std::vector<fs::path> paths;
+    for (const fs::path& p : patterns) paths.push_back(anim::expandPattern(p, frame, stem));
+    return paths;
+}
+
+std::string withSceneName(const fs::path& pattern, const std::string& stem) {
+    std::string s = pattern.string();
+    for (size_t at; (at = s.find("{scene}")) != std::string::npos;) s.replace(at, 7, stem);
+    return s;
+}
+
+bool allExist(const std::vector<fs::path>& paths) {
+    std::error_code ec;
+    for (const fs::path& p : paths)
+        if (!fs::is_regular_file(p, ec)) return false;
+    return !paths.empty();
+}
+
+void checkSceneOutputsEarly(const RenderArgs& a, const Scene& scene, size_t sceneCount) {
+    const std::vector<fs::path> patterns = outputsFor(a, scene, sceneCount);
+    for (const fs::path& p : patterns) anim::checkPattern(p);
+    checkOutputs(framePaths(patterns, 0, sceneStem(scene)));
+    if (!a.video.empty()) checkWritable(anim::expandPattern(a.video, 0, sceneStem(scene)));
+}
+
+void prepareSceneOutputs(const std::vector<fs::path>& patterns, const std::vector<int>& frames,
+                         const std::string& stem) {
+    for (const fs::path& p : patterns) {
+        if (frames.size() > 1 && !anim::hasFramePlaceholder(p))
+            throw InputError(p.string(),
+                             "rendering " + std::to_string(frames.size()) +
+                                 " frames needs a frame-number pattern in every output name, e.g. "
+                                 "frames/helmet_####.png (#### = the zero-padded frame number; "
+                                 "%04d also works)");
+    }
+    if (frames.empty()) return;
+    const std::vector<fs::path> first = framePaths(patterns, frames.front(), stem);
+    checkOutputs(first);
+    for (const fs::path& p : first) createOutputFolder(p);
+}
+
+}  // namespace pbr::cli
