@@ -3,23 +3,26 @@
 # each break: the evidence that the suite's oracles can fail for the right reason
 # (docs/golden-tests.md, "Sabotage table"). Not part of ctest (it rebuilds once per sabotage).
 #
-#   tools/sabotage-check.sh [--keep] [--with-cli] [NAME...]        (no NAME: all)
+#   tools/sabotage-check.sh [--keep] [--with-cli] [--tests REGEX] [NAME...]        (no NAME: all)
 #
 # Works in a scratch git worktree of HEAD beside the repository (../pbrender-sabotage, removed at
 # the end unless --keep), builds there, and for each sabotage: resets the tree, applies one edit,
 # checks the edit took, rebuilds, runs every ctest test except the golden ones and the slower CLI
-# ones (-LE 'golden|cli'; --with-cli includes the CLI tests) and prints the failing tests. Ends
-# with a markdown table; a sabotage no test catches exits 1.
+# ones (-LE 'golden|cli'; --with-cli includes the CLI tests; --tests REGEX runs only the ctest
+# tests matching REGEX instead) and prints the failing tests. Ends with a markdown table; a
+# sabotage no test catches exits 1.
 set -uo pipefail
 repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 scratch="$(cd "$repo/.." && pwd)/pbrender-sabotage"
 keep=0
 exclude='golden|cli'
+only=""
 wanted=()
 while [[ $# -gt 0 ]]; do
     case "$1" in
         --keep) keep=1 ;;
         --with-cli) exclude='golden' ;;
+        --tests) only="$2"; shift ;;
         -h|--help) sed -n '2,12p' "${BASH_SOURCE[0]}"; exit 0 ;;
         *) wanted+=("$1") ;;
     esac
@@ -35,6 +38,8 @@ sabotages=(
     "prefilter-level-off-by-one|src/render/ibl_precompute.cpp|s/\.roughness = out\.mipLevels > 1 \? float\(m\) \/ float\(out\.mipLevels - 1\) : 0\.0f/.roughness = out.mipLevels > 1 ? std::min(1.0f, float(m + 1) \/ float(out.mipLevels - 1)) : 0.0f/|prefiltered level m holds roughness (m+1)/(L−1)"
     "ambient-doubled|shaders/pbr.frag|s/vec3 ambient = frame\.shading\.x \* s\.baseColor \* s\.occlusion;/vec3 ambient = 2.0 * frame.shading.x * s.baseColor * s.occlusion;/|ambient term counted twice"
     "light-17-dropped|src/scene/frame_lights.cpp|s/    if \(lights\.size\(\) > size_t\(shader::kMaxLights\)\)/    if (lights.size() > 16) lights.resize(16);\n    if (lights.size() > size_t(shader::kMaxLights))/|only the first 16 lights reach the shader"
+    "ms-ess-without-b|shaders/shared/shading_terms.glsl|s/return energyCompensation\(f0, ab\.x \+ ab\.y\);/return energyCompensation(f0, ab.x);/|multiple scattering divides by A instead of Ess = A + B"
+    "supersample-tile-shifted|src/render/supersample.cpp|s/const float cx = \(2\.0f \* x0 \+ w\) \/ float\(width\) - 1\.0f/const float cx = (2.0f * x0 + w + 1) \/ float(width) - 1.0f/|supersampled tiles cropped half a pixel off"
     "panorama-point-sampled|src/environment/panorama.cpp|s/return std::clamp\(int\(std::ceil\(2\.0 \* std::sqrt\(texelSolidAngle\(size, x, y\)\) \/ latitudePitch\)\), 1, 16\);/return 1;/; s/return rows\.mean\(panoramaUv\(d\), pointAngle \/ \(2\.0 \* kPi \* std::max\(sinTheta, 1e-6\)\)\);/return rows.mean(panoramaUv(d), 0.0);/|one bilinear point sample per cube texel, also near the poles"
 )
 
@@ -66,7 +71,9 @@ for entry in "${sabotages[@]}"; do
         rows+=("| $name | $what | (does not build: see $name.build.log) |")
         continue
     fi
-    (cd "$scratch/build" && ctest -j2 -LE "$exclude" --timeout 600 >"$name.ctest.log" 2>&1)
+    selection=(-LE "$exclude")
+    [[ -n "$only" ]] && selection=(-R "$only")
+    (cd "$scratch/build" && ctest -j2 "${selection[@]}" --timeout 600 >"$name.ctest.log" 2>&1)
     failed="$(grep -E '^\s+[0-9]+ - ' "$scratch/build/$name.ctest.log" | sed -E 's/^\s+[0-9]+ - ([^ ]+).*/\1/' | sort -u)"
     count="$(grep -c . <<<"$failed")"
     [[ -z "$failed" ]] && count=0
