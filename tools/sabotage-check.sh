@@ -29,9 +29,10 @@ while [[ $# -gt 0 ]]; do
     shift
 done
 
-# name | file | perl substitution (applied with perl -0pi -e) | what it breaks
+# name | file | perl substitution (applied with perl -0pi -e) | what it breaks. Each edit keeps the
+# variables it disables in use, so the -Werror build still compiles.
 sabotages=(
-    "fresnel-dropped|shaders/shared/brdf.h|s/return f0 \+ \(vec3\(1\.0f\) - f0\) \* fresnelWeight\(VoH\);/return f0;/|F = F0: no Fresnel rise toward grazing"
+    "fresnel-dropped|shaders/shared/brdf.h|s/return f0 \+ \(vec3\(1\.0f\) - f0\) \* fresnelWeight\(VoH\);/return f0 + 0.0f * VoH;/|F = F0: no Fresnel rise toward grazing"
     "k-values-swapped|shaders/shared/brdf.h|s/PBR_FN float kIbl\(float alpha\) \{ return alpha \* 0\.5f; \}/PBR_FN float kIbl(float alpha) { return (sqrt(alpha) + 1.0f) * (sqrt(alpha) + 1.0f) \/ 8.0f; }/; s/PBR_FN float kPunctual\(float roughness\) \{ return \(roughness \+ 1\.0f\) \* \(roughness \+ 1\.0f\) \/ 8\.0f; \}/PBR_FN float kPunctual(float roughness) { return roughness * roughness * 0.5f; }/|Smith k: IBL gets (r+1)²/8, lights get α/2"
     "sh-unrotated|shaders/pbr.frag|s/shIrradiance\(frame\.sh, environmentDirection\(n, frame\.env\)\)/shIrradiance(frame.sh, n)/|diffuse SH looked up with the unrotated normal"
     "backface-tangent-unflipped|shaders/pbr.frag|s/        s\.tangent = -s\.tangent;\n//|back faces flip N and B but not T"
@@ -40,7 +41,7 @@ sabotages=(
     "light-17-dropped|src/scene/frame_lights.cpp|s/    if \(lights\.size\(\) > size_t\(shader::kMaxLights\)\)/    if (lights.size() > 16) lights.resize(16);\n    if (lights.size() > size_t(shader::kMaxLights))/|only the first 16 lights reach the shader"
     "ms-ess-without-b|shaders/shared/shading_terms.glsl|s/return energyCompensation\(f0, ab\.x \+ ab\.y\);/return energyCompensation(f0, ab.x);/|multiple scattering divides by A instead of Ess = A + B"
     "supersample-tile-shifted|src/render/supersample.cpp|s/const float cx = \(2\.0f \* x0 \+ w\) \/ float\(width\) - 1\.0f/const float cx = (2.0f * x0 + w + 1) \/ float(width) - 1.0f/|supersampled tiles cropped half a pixel off"
-    "panorama-point-sampled|src/environment/panorama.cpp|s/return std::clamp\(int\(std::ceil\(2\.0 \* std::sqrt\(texelSolidAngle\(size, x, y\)\) \/ latitudePitch\)\), 1, 16\);/return 1;/; s/return rows\.mean\(panoramaUv\(d\), pointAngle \/ \(2\.0 \* kPi \* std::max\(sinTheta, 1e-6\)\)\);/return rows.mean(panoramaUv(d), 0.0);/|one bilinear point sample per cube texel, also near the poles"
+    "panorama-point-sampled|src/environment/panorama.cpp|s/return std::clamp\(int\(std::ceil\(2\.0 \* std::sqrt\(texelSolidAngle\(size, x, y\)\) \/ latitudePitch\)\), 1, 16\);/return std::clamp(int(0.0 * texelSolidAngle(size, x, y) \/ latitudePitch), 1, 16);/; s/return rows\.mean\(panoramaUv\(d\), pointAngle \/ \(2\.0 \* kPi \* std::max\(sinTheta, 1e-6\)\)\);/return rows.mean(panoramaUv(d), 0.0 * pointAngle \/ (2.0 * kPi * std::max(sinTheta, 1e-6)));/|one bilinear point sample per cube texel, also near the poles"
 )
 
 cleanup() { [[ $keep -eq 1 ]] || { git -C "$repo" worktree remove --force "$scratch" >/dev/null 2>&1; rm -rf "$scratch"; }; }
