@@ -51,3 +51,10 @@ add_test(NAME install.ci-example
                  ${CMAKE_BINARY_DIR}/ci-example-test)
 set_tests_properties(install.ci-example PROPERTIES LABELS "install;gpu" TIMEOUT 300
                      ENVIRONMENT "PBRENDER_ASSET_ROOT=${PBRENDER_ASSET_ROOT_NORMAL}")
+
+# The benchmark suite's smoke run: one 64² render through bench/suite.py, which fails if the
+# render or its --stats cannot be read. No timing is asserted (speed lives in bench/ only).
+find_program(PYTHON3 python3 REQUIRED)
+add_test(NAME bench.suite-smoke
+         COMMAND ${PYTHON3} ${CMAKE_SOURCE_DIR}/bench/suite.py --smoke --exe $<TARGET_FILE:pbrender>)
+set_tests_properties(bench.suite-smoke PROPERTIES LABELS "bench;gpu" TIMEOUT 120)
