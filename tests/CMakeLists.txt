@@ -26,15 +26,16 @@ function(pbr_test_suite name)
 endfunction()
 
 pbr_test_suite(core    DEPS pbr_core)
-pbr_test_suite(image   DEPS pbr_image)
-pbr_test_suite(compare DEPS pbr_compare pbr_cli NEEDS_EXE)
+# Tests read files back with OpenImageIO directly: an independent reader of what pbrender writes.
+pbr_test_suite(image   DEPS pbr_image OpenImageIO::OpenImageIO ZLIB::ZLIB)
+pbr_test_suite(compare DEPS pbr_compare pbr_cli OpenImageIO::OpenImageIO NEEDS_EXE)
 pbr_test_suite(assets  DEPS pbr_assets)
 pbr_test_suite(scene   DEPS pbr_scene)
 pbr_test_suite(shading DEPS pbr_core glm::glm)
 pbr_test_suite(environment DEPS pbr_environment)
 pbr_test_suite(anim    DEPS pbr_anim pbr_assets)
-pbr_test_suite(render  DEPS pbr_render LABELS gpu)
-pbr_test_suite(cli     DEPS pbr_cli LABELS gpu NEEDS_EXE)
+pbr_test_suite(render  DEPS pbr_render OpenImageIO::OpenImageIO LABELS gpu)
+pbr_test_suite(cli     DEPS pbr_cli OpenImageIO::OpenImageIO LABELS gpu NEEDS_EXE)
 
 # Golden-image regression (golden/cases.json, docs/golden-tests.md): ctest -L golden
 add_subdirectory(golden)

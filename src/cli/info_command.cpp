@@ -1,7 +1,5 @@
 // `pbrender info`: Vulkan devices, the one that would be used, library versions, and the paths
 // pbrender reads from (asset root, search path) and writes to (the IBL cache).
-#include <OpenImageIO/oiioversion.h>
-
 #include <cstdio>
 #include <glm/detail/setup.hpp>
 #include <nlohmann/json.hpp>
@@ -14,6 +12,7 @@
 #include "environment/ibl_cache.h"
 #include "gpu/device_info.h"
 #include "scene/scene_paths.h"
+#include "image/image_io.h"
 
 namespace pbr::cli {
 
@@ -32,7 +31,10 @@ Command registerInfoCommand(CLI::App& parent) {
         doc["version"] = std::string(version());
         doc["libraries"] = {{"vulkan-loader", vulkanLoaderVersion()},
                             {"vulkan-headers", vulkanHeaderVersion()},
-                            {"openimageio", OIIO_VERSION_STRING},
+                            {"openimageio", openImageIoVersion()},
+                            {"libpng", imageCodecVersions().png},
+                            {"libjpeg", imageCodecVersions().jpeg},
+                            {"openexr", imageCodecVersions().exr},
                             {"glm", std::to_string(GLM_VERSION_MAJOR) + "." + std::to_string(GLM_VERSION_MINOR) +
                                         "." + std::to_string(GLM_VERSION_PATCH) + "." + std::to_string(GLM_VERSION_REVISION)},
                             {"nlohmann-json", std::to_string(NLOHMANN_JSON_VERSION_MAJOR) + "." +

@@ -1,6 +1,5 @@
 #include "compare/compare.h"
 
-#include <OpenImageIO/imageio.h>
 
 #include <algorithm>
 #include <cmath>
@@ -11,7 +10,6 @@
 #include "image/tonemap.h"
 
 namespace fs = std::filesystem;
-namespace OIIO = OIIO_NAMESPACE;
 
 namespace pbr::compare {
 namespace {
@@ -23,11 +21,12 @@ struct FileLayout {
 
 // The stored channel count and sample type, which readImage's RGBA expansion hides.
 FileLayout probe(const fs::path& path) {
-    auto in = OIIO::ImageInput::open(path.string());
-    if (!in) return {};  // readImage reports the reason
-    FileLayout layout{in->spec().nchannels, in->spec().format.is_floating_point()};
-    in->close();
-    return layout;
+    try {
+        const ImageFileInfo info = imageFileInfo(path);
+        return {info.channels, info.floatingPoint};
+    } catch (const InputError&) {
+        return {};  // readImage reports the reason
+    }
 }
 
 std::string sizeOf(const Image& img) {

@@ -1,16 +1,13 @@
 #include "compare/diff_map.h"
 
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imageio.h>
-
 #include <algorithm>
 #include <cmath>
 #include <fstream>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "image/codecs.h"
 
-namespace OIIO = OIIO_NAMESPACE;
 
 namespace pbr::compare {
 namespace {
@@ -77,18 +74,7 @@ Image heatMap(const FlipMap& map, const std::vector<uint8_t>& mask) {
 
 std::vector<uint8_t> encodePng(const Image& display) {
     const std::vector<uint8_t> bytes = quantize(display);
-    std::vector<unsigned char> png;
-    OIIO::Filesystem::IOVecOutput proxy(png);
-    auto out = OIIO::ImageOutput::create("memory.png");
-    PBR_CHECK(out != nullptr, "no PNG writer in OpenImageIO: " + OIIO::geterror());
-    OIIO::ImageSpec spec(display.width, display.height, display.channels, OIIO::TypeDesc::UINT8);
-    if (display.channels == 4) spec.alpha_channel = 3;
-    spec.attribute("oiio:ColorSpace", "sRGB");
-    // The proxy makes OIIO write into `png` instead of a file.
-    const bool ok = out->set_ioproxy(&proxy) && out->open("memory.png", spec) &&
-                    out->write_image(OIIO::TypeDesc::UINT8, bytes.data()) && out->close();
-    PBR_CHECK(ok, "PNG encoding failed: " + out->geterror());
-    return {png.begin(), png.end()};
+    return codec::encodePng(bytes.data(), display.width, display.height, display.channels, 6);
 }
 
 void writeDisplayPng(const std::filesystem::path& path, const Image& display) {

@@ -1,15 +1,12 @@
 #include "compare/metrics.h"
 
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include "core/error.h"
+#include "image/oiio_plugin.h"
 
-namespace OIIO = OIIO_NAMESPACE;
 
 namespace pbr::compare {
 namespace {
@@ -79,24 +76,18 @@ void globalErrors(const Image& ref, const Image& cand, const std::vector<uint8_t
             if (!mask[i]) std::copy_n(ref.pixels.data() + i * 4, 4, masked.pixels.data() + i * 4);
         candidate = &masked;
     }
-    const OIIO::ImageSpec spec(ref.width, ref.height, 4, OIIO::TypeDesc::FLOAT);
-    const OIIO::ImageBuf a(spec, const_cast<float*>(ref.pixels.data()));
-    const OIIO::ImageBuf b(spec, const_cast<float*>(candidate->pixels.data()));
-    OIIO::ROI roi = OIIO::get_roi(spec);
-    roi.chend = m.channels;
-    // Thresholds are counted here (mask, shift radius); OIIO flags `error` whenever a value
-    // exceeds failthresh, so give it none to fail on.
-    constexpr float kNever = std::numeric_limits<float>::max();
-    const OIIO::ImageBufAlgo::CompareResults r =
-        OIIO::ImageBufAlgo::compare(a, b, kNever, kNever, roi);
-    PBR_CHECK(!r.error, "ImageBufAlgo::compare failed: " + OIIO::geterror());
+    oiio::CompareStats r;
+    std::string error;
+    PBR_CHECK(oiio::plugin().compare(ref.pixels.data(), candidate->pixels.data(), ref.width, ref.height, 4,
+                                     m.channels, r, error),
+              "ImageBufAlgo::compare failed: " + error);
     const double scale = double(ref.pixelCount()) / double(m.comparedPixels);
-    m.maxAbs = r.maxerror;
-    m.maxX = r.maxx;
-    m.maxY = r.maxy;
-    m.maxChannel = r.maxc;
-    m.meanAbs = r.meanerror * scale;
-    m.rmse = std::sqrt(r.rms_error * r.rms_error * scale);
+    m.maxAbs = r.maxError;
+    m.maxX = r.maxX;
+    m.maxY = r.maxY;
+    m.maxChannel = r.maxChannel;
+    m.meanAbs = r.meanError * scale;
+    m.rmse = std::sqrt(r.rmsError * r.rmsError * scale);
     m.psnr =
         m.rmse > 0.0 ? 20.0 * std::log10(1.0 / m.rmse) : std::numeric_limits<double>::infinity();
 }

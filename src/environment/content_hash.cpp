@@ -1,6 +1,6 @@
 #include "environment/content_hash.h"
 
-#include <OpenImageIO/hash.h>
+#include <nettle/sha1.h>
 
 #include <bit>
 #include <cerrno>
@@ -14,7 +14,26 @@
 namespace pbr {
 namespace {
 
-void appendU64(OIIO::SHA1& sha, std::uint64_t v) {
+// nettle's SHA-1 behind the few calls this file makes.
+class Sha1 {
+  public:
+    Sha1() { sha1_init(&ctx_); }
+    void append(const void* data, std::size_t n) { sha1_update(&ctx_, n, static_cast<const uint8_t*>(data)); }
+    void append(std::string_view text) { append(text.data(), text.size()); }
+    std::string hexDigest() {
+        uint8_t digest[SHA1_DIGEST_SIZE];
+        sha1_digest(&ctx_, sizeof digest, digest);
+        static const char* const kHex = "0123456789abcdef";
+        std::string hex;
+        for (uint8_t b : digest) hex += {kHex[b >> 4], kHex[b & 15]};
+        return hex;
+    }
+
+  private:
+    sha1_ctx ctx_;
+};
+
+void appendU64(Sha1& sha, std::uint64_t v) {
     unsigned char bytes[8];
     for (int i = 0; i < 8; ++i) bytes[i] = static_cast<unsigned char>(v >> (8 * i));
     sha.append(bytes, sizeof bytes);
@@ -22,7 +41,7 @@ void appendU64(OIIO::SHA1& sha, std::uint64_t v) {
 
 // The file's length (8 bytes, little-endian), then its bytes, so that concatenated files cannot
 // be confused with differently split ones.
-void appendFile(OIIO::SHA1& sha, const std::filesystem::path& file) {
+void appendFile(Sha1& sha, const std::filesystem::path& file) {
     std::error_code ec;
     const auto length = std::filesystem::file_size(file, ec);
     if (ec) throw InputError(file.string(), "cannot read environment file: " + ec.message());
@@ -45,23 +64,16 @@ void appendFile(OIIO::SHA1& sha, const std::filesystem::path& file) {
                                             std::to_string(length) + " bytes)");
 }
 
-// OIIO's digest is upper case; keys and file names are lower case.
-std::string lowercaseDigest(OIIO::SHA1& sha) {
-    std::string hex = sha.digest();
-    for (char& c : hex)
-        if (c >= 'A' && c <= 'F') c = char(c - 'A' + 'a');
-    return hex;
-}
-
 }  // namespace
 
 std::string sha1Hex(std::string_view bytes) {
-    OIIO::SHA1 sha(bytes.data(), bytes.size());
-    return lowercaseDigest(sha);
+    Sha1 sha;
+    sha.append(bytes);
+    return sha.hexDigest();
 }
 
 std::string environmentContentHash(const EnvironmentDesc& env) {
-    OIIO::SHA1 sha;
+    Sha1 sha;
     switch (env.kind) {
         case EnvironmentKind::Studio:
         case EnvironmentKind::Sky:
@@ -84,7 +96,7 @@ std::string environmentContentHash(const EnvironmentDesc& env) {
             for (const auto& face : env.faces) appendFile(sha, face);
             break;
     }
-    return lowercaseDigest(sha);
+    return sha.hexDigest();
 }
 
 }  // namespace pbr

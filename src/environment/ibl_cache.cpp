@@ -2,8 +2,9 @@
 // docs/environments.md ("Cache").
 #include "environment/ibl_cache.h"
 
-#include <OpenImageIO/hash.h>
 #include <unistd.h>
+#define XXH_INLINE_ALL
+#include <xxhash.h>
 
 #include <bit>
 #include <cerrno>
@@ -97,7 +98,7 @@ struct BadEntry {
 };
 
 std::uint64_t levelHash(const std::vector<float>& level) {
-    return OIIO::xxhash::XXH64(level.data(), level.size() * sizeof(float), kChecksumSeed);
+    return XXH64(level.data(), level.size() * sizeof(float), kChecksumSeed);
 }
 
 // XXH64 of the header bytes followed by the XXH64 of each level (u64 each), so that levels are
@@ -107,7 +108,7 @@ std::uint64_t entryChecksum(const std::vector<unsigned char>& header,
     std::vector<unsigned char> bytes = header;
     const auto* p = reinterpret_cast<const unsigned char*>(levelHashes.data());
     bytes.insert(bytes.end(), p, p + levelHashes.size() * sizeof(std::uint64_t));
-    return OIIO::xxhash::XXH64(bytes.data(), bytes.size(), kChecksumSeed);
+    return XXH64(bytes.data(), bytes.size(), kChecksumSeed);
 }
 
 constexpr std::size_t kMaxHeaderLength = 12 + kMaxKeyLength + 16 + sizeof(ShIrradiance) + 8;

@@ -2,9 +2,8 @@
 
 #include <string>
 
-#include <OpenImageIO/imagebufalgo.h>
-
 #include "core/error.h"
+#include "image/oiio_plugin.h"
 
 namespace pbr {
 
@@ -12,12 +11,10 @@ void filteredDownsample(const float* src, int srcWidth, int srcHeight, int facto
                         float filterWidth, float* dst) {
     PBR_CHECK(factor >= 1 && srcWidth % factor == 0 && srcHeight % factor == 0,
               "filteredDownsample: the size must be a multiple of the factor");
-    using OIIO::ImageBuf, OIIO::ImageSpec, OIIO::TypeDesc;
-    // Both buffers wrap the caller's memory: no copies.
-    const ImageBuf in(ImageSpec(srcWidth, srcHeight, 4, TypeDesc::FLOAT), const_cast<float*>(src));
-    ImageBuf out(ImageSpec(srcWidth / factor, srcHeight / factor, 4, TypeDesc::FLOAT), dst);
-    if (!OIIO::ImageBufAlgo::resize(out, in, filter, filterWidth))
-        throw RenderError("supersample filter '" + std::string(filter) + "': " + out.geterror());
+    std::string error;
+    if (!oiio::plugin().resize(src, srcWidth, srcHeight, dst, srcWidth / factor, srcHeight / factor,
+                               std::string(filter).c_str(), filterWidth, error))
+        throw RenderError("supersample filter '" + std::string(filter) + "': " + error);
 }
 
 }  // namespace pbr

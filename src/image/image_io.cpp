@@ -1,18 +1,15 @@
 #include "image/image_io.h"
 
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
-#include <OpenImageIO/imageio.h>
-
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "image/codecs.h"
+#include "image/oiio_plugin.h"
 
 namespace fs = std::filesystem;
-namespace OIIO = OIIO_NAMESPACE;
 
 namespace pbr {
 namespace {
@@ -23,57 +20,73 @@ std::string lowerExtension(const fs::path& path) {
     return ext;
 }
 
-OIIO::ImageSpec specFor(const Image& image, OIIO::TypeDesc type, const ImageMetadata& meta) {
-    OIIO::ImageSpec spec(image.width, image.height, image.channels, type);
-    if (image.channels == 4) spec.alpha_channel = 3;
-    for (const auto& [key, value] : meta) spec.attribute(key, value);
-    return spec;
+// PNG, JPEG, EXR and HDR directly; anything else through OpenImageIO (loaded only then).
+codec::Decoded decodeAs(const fs::path& path, bool headerOnly) {
+    switch (codec::sniffFormat(path)) {
+        case codec::Format::Png: return codec::readPng(path, headerOnly);
+        case codec::Format::Jpeg: return codec::readJpeg(path, headerOnly);
+        case codec::Format::Exr: return codec::readExr(path, headerOnly);
+        case codec::Format::Hdr: return codec::readHdr(path, headerOnly);
+        case codec::Format::Other: break;
+    }
+    codec::Decoded out;
+    std::string error;
+    if (!oiio::plugin().read(path.c_str(), headerOnly, out, error))
+        throw InputError(path.string(), "cannot read image: " + error);
+    return out;
 }
 
-void writeWithOiio(const fs::path& temp, const fs::path& target, const OIIO::ImageSpec& spec,
-                   OIIO::TypeDesc srcType, const void* data) {
-    auto out = OIIO::ImageOutput::create(target.string());
-    if (!out) throw InputError(target.string(), "no image writer: " + OIIO::geterror());
-    if (!out->open(temp.string(), spec) || !out->write_image(srcType, data) || !out->close())
-        throw InputError(target.string(), "cannot write image: " + out->geterror());
+// The header is read first, so that a file claiming more pixels than kMaxImagePixels (a 69-byte
+// PNG can claim 65535²) is refused before anything is allocated.
+codec::Decoded decode(const fs::path& path, bool headerOnly) {
+    std::error_code ec;
+    if (!fs::exists(path, ec)) throw InputError(path.string(), "image file not found");
+    if (!fs::is_regular_file(path, ec)) throw InputError(path.string(), "image file is not a regular file");
+    codec::Decoded header = decodeAs(path, true);
+    const double pixels = double(header.width) * double(header.height);
+    if (header.width <= 0 || header.height <= 0 || pixels > double(kMaxImagePixels))
+        throw InputError(path.string(), "image of " + std::to_string(header.width) + "x" +
+                                            std::to_string(header.height) + " pixels: the limit is " +
+                                            std::to_string(kMaxImagePixels) + " pixels (16384x16384)");
+    if (headerOnly) return header;
+    try {
+        return decodeAs(path, false);
+    } catch (const std::bad_alloc&) {
+        throw InputError(path.string(), "out of memory decoding an image of " + std::to_string(header.width) + "x" +
+                                            std::to_string(header.height) + " pixels");
+    }
 }
 
 Image readInto(const fs::path& path, bool linearize) {
-    std::error_code ec;
-    if (!fs::is_regular_file(path, ec)) throw InputError(path.string(), "image file not found");
-    auto in = OIIO::ImageInput::open(path.string());
-    if (!in) throw InputError(path.string(), "cannot read image: " + OIIO::geterror());
-    const OIIO::ImageSpec& spec = in->spec();
-    const int srcChannels = spec.nchannels;
-    std::vector<float> raw(size_t(spec.width) * spec.height * srcChannels);
-    if (!in->read_image(0, 0, 0, srcChannels, OIIO::TypeDesc::FLOAT, raw.data()))
-        throw InputError(path.string(), "cannot decode image: " + in->geterror());
-    const std::string colorspace = spec.get_string_attribute("oiio:ColorSpace");
-    const bool isSrgb = spec.format.basetype == OIIO::TypeDesc::UINT8 ||
-                        spec.format.basetype == OIIO::TypeDesc::UINT16 || colorspace == "sRGB";
-    const bool floatFormat = spec.format.is_floating_point();
-    in->close();
-
+    codec::Decoded raw = decode(path, false);
+    const int srcChannels = raw.channels;
     if (!linearize) {
-        Image image(spec.width, spec.height, srcChannels);
-        image.pixels = std::move(raw);
+        Image image(raw.width, raw.height, srcChannels);
+        image.pixels = std::move(raw.pixels);
         return image;
     }
     // Expand to RGBA: grey → RGB, missing alpha → 1; sRGB-decode integer (display) encodings.
-    Image image(spec.width, spec.height, 4);
-    const bool decode = isSrgb && !floatFormat;
+    Image image(raw.width, raw.height, 4);
+    const bool decodeSrgb = !raw.floatingPoint;
+    const int colorChannels = srcChannels >= 3 ? 3 : 1;
+    const bool hasAlpha = srcChannels == 2 || srcChannels >= 4;
     for (size_t i = 0; i < image.pixelCount(); ++i) {
-        const float* s = raw.data() + i * srcChannels;
+        const float* s = raw.pixels.data() + i * srcChannels;
         float* d = image.pixels.data() + i * 4;
-        const int colorChannels = srcChannels >= 3 ? 3 : 1;
         for (int c = 0; c < 3; ++c) {
             const float v = s[colorChannels == 3 ? c : 0];
-            d[c] = decode ? srgbToLinear(v) : v;
+            d[c] = decodeSrgb ? srgbToLinear(v) : v;
         }
-        const bool hasAlpha = srcChannels == 2 || srcChannels >= 4;
         d[3] = hasAlpha ? s[srcChannels == 2 ? 1 : 3] : 1.0f;
     }
     return image;
+}
+
+std::vector<std::string> defaultChannelNames(int channels) {
+    static const char* const kNames[] = {"R", "G", "B", "A"};
+    std::vector<std::string> names;
+    for (int c = 0; c < channels; ++c) names.push_back(c < 4 ? kNames[c] : "channel" + std::to_string(c));
+    return names;
 }
 
 }  // namespace
@@ -87,20 +100,13 @@ std::optional<OutputKind> outputKindFor(const fs::path& path) {
 
 void writeExr(const fs::path& path, const Image& linear, const ImageMetadata& meta,
               const ExrOptions& options) {
-    OIIO::ImageSpec spec =
-        specFor(linear, options.fullFloat ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::HALF, meta);
-    spec.attribute("compression", "zip");
-    spec.attribute("oiio:ColorSpace", "Linear");
-    if (!options.channelNames.empty()) {
-        PBR_CHECK(int(options.channelNames.size()) == linear.channels, "one name per EXR channel");
-        spec.channelnames = options.channelNames;
-        spec.alpha_channel = 3;
-        spec.z_channel = -1;
-        for (int c = 0; c < linear.channels; ++c)
-            if (options.channelNames[c] == "Z") spec.z_channel = c;
-    }
+    codec::ExrLayout layout{.channelNames = options.channelNames, .fullFloat = options.fullFloat};
+    if (layout.channelNames.empty()) layout.channelNames = defaultChannelNames(linear.channels);
+    PBR_CHECK(int(layout.channelNames.size()) == linear.channels, "one name per EXR channel");
+    ImageMetadata attributes = meta;
+    attributes["oiio:ColorSpace"] = "Linear";
     writeAtomically(path, [&](const fs::path& temp) {
-        writeWithOiio(temp, path, spec, OIIO::TypeDesc::FLOAT, linear.pixels.data());
+        codec::writeExr(temp, path, linear.pixels.data(), linear.width, linear.height, layout, attributes);
     });
 }
 
@@ -118,19 +124,28 @@ void writePng(const fs::path& path, const Image& linear, const ImageMetadata& me
     std::vector<uint8_t> bytes(display.pixels.size());
     std::transform(display.pixels.begin(), display.pixels.end(), bytes.begin(),
                    [](float v) { return uint8_t(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f)); });
-    OIIO::ImageSpec spec = specFor(display, OIIO::TypeDesc::UINT8, meta);
-    spec.attribute("oiio:ColorSpace", "sRGB");
-    spec.attribute("oiio:UnassociatedAlpha", 1);  // already straight: OIIO must not divide again
-    spec.attribute("png:compressionLevel", std::clamp(options.pngCompression, 0, 9));
     writeAtomically(path, [&](const fs::path& temp) {
-        writeWithOiio(temp, path, spec, OIIO::TypeDesc::UINT8, bytes.data());
+        codec::writePng(temp, path, bytes.data(), display.width, display.height, display.channels, meta,
+                        std::clamp(options.pngCompression, 0, 9));
     });
 }
 
+ImageFileInfo imageFileInfo(const fs::path& path) {
+    const codec::Decoded header = decode(path, true);
+    return {header.width, header.height, header.channels, header.floatingPoint};
+}
+
 std::pair<int, int> imageDimensions(const fs::path& path) {
-    auto in = OIIO::ImageInput::open(path.string());
-    if (!in) throw InputError(path.string(), "cannot read image: " + OIIO::geterror());
-    return {in->spec().width, in->spec().height};
+    const ImageFileInfo info = imageFileInfo(path);
+    return {info.width, info.height};
+}
+
+std::string openImageIoVersion() {
+    try {
+        return oiio::plugin().version();
+    } catch (const RenderError&) {
+        return "unavailable (pbrender-oiio.so not found)";
+    }
 }
 
 Image readImage(const fs::path& path) { return readInto(path, true); }

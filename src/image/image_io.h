@@ -1,4 +1,5 @@
-// Reading and writing image files through OpenImageIO. Output kind is chosen by extension.
+// Reading and writing image files: PNG, JPEG, EXR and HDR directly (image/codecs.h), every other
+// format OpenImageIO reads through its module (image/oiio_plugin.h). Output kind is chosen by extension.
 #pragma once
 
 #include <filesystem>
@@ -38,12 +39,29 @@ void writeExr(const std::filesystem::path& path, const Image& linear, const Imag
 void writePng(const std::filesystem::path& path, const Image& linear, const ImageMetadata& meta,
               const DisplayOptions& options = {});
 
-// Reads any format OpenImageIO knows into linear float RGBA (PNG/JPG/8-bit data is sRGB-decoded;
-// missing alpha becomes 1). Throws InputError naming the file.
+// The most pixels an image file may hold (16384²): larger claims are refused before decoding.
+inline constexpr long long kMaxImagePixels = 16384LL * 16384LL;
+
+// Reads PNG, JPEG, EXR, HDR or any format OpenImageIO knows into linear float RGBA (PNG/JPG/8-bit data is sRGB-decoded;
+// missing alpha becomes 1). Throws InputError naming the file, also for more than kMaxImagePixels.
 Image readImage(const std::filesystem::path& path);
 
 // Width and height from the file header, without decoding pixels. Throws InputError.
 std::pair<int, int> imageDimensions(const std::filesystem::path& path);
+
+// What the file stores, from its header: size, channel count, floating-point samples or not.
+struct ImageFileInfo {
+    int width = 0, height = 0, channels = 0;
+    bool floatingPoint = false;
+};
+ImageFileInfo imageFileInfo(const std::filesystem::path& path);
+
+// OpenImageIO's version from its module (loading it), or why it is unavailable.
+std::string openImageIoVersion();
+struct CodecVersions {
+    std::string png, jpeg, exr;
+};
+CodecVersions imageCodecVersions();
 
 // Like readImage but keeps the channel count and encoding (for data textures and tests).
 Image readImageRaw(const std::filesystem::path& path);

@@ -1,0 +1,168 @@
+// pbrender reads and writes PNG, JPEG, EXR and HDR with the small libraries made for them
+// (image/codecs.h). OpenImageIO is the independent oracle here: files it writes must read back
+// with its values, and files pbrender writes must read back in OpenImageIO as written.
+#include "image/codecs.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <OpenImageIO/imageio.h>
+#include <zlib.h>
+
+#include <cmath>
+#include <fstream>
+
+#include "core/error.h"
+#include "image/image_io.h"
+#include "assets/asset_root.h"
+
+namespace fs = std::filesystem;
+using pbr::codec::Decoded;
+
+namespace {
+
+fs::path tempPath(const std::string& name) {
+    return fs::temp_directory_path() / ("pbr_codecs_" + std::to_string(::getpid()) + "_" + name);
+}
+
+// A pattern that touches every value of 8-bit and many of 16-bit channels.
+std::vector<float> pattern(int w, int h, int channels) {
+    std::vector<float> px(size_t(w) * size_t(h) * size_t(channels));
+    for (size_t i = 0; i < px.size(); ++i) px[i] = float((i * 37) % 256) / 255.0f;
+    return px;
+}
+
+void writeWithOiio(const fs::path& path, int w, int h, int channels, OIIO::TypeDesc stored,
+                   const std::vector<float>& px) {
+    auto out = OIIO::ImageOutput::create(path.string());
+    ASSERT_TRUE(out);
+    OIIO::ImageSpec spec(w, h, channels, stored);
+    spec.attribute("oiio:UnassociatedAlpha", 1);  // the values are straight alpha, as glTF's
+    ASSERT_TRUE(out->open(path.string(), spec));
+    ASSERT_TRUE(out->write_image(OIIO::TypeDesc::FLOAT, px.data()));
+    out->close();
+}
+
+// Straight (unassociated) alpha, as glTF textures and pbrender's readers keep it; OpenImageIO's
+// default would premultiply colours by alpha.
+Decoded readWithOiio(const fs::path& path) {
+    OIIO::ImageSpec config;
+    config.attribute("oiio:UnassociatedAlpha", 1);
+    auto in = OIIO::ImageInput::open(path.string(), &config);
+    EXPECT_TRUE(in) << OIIO::geterror();
+    Decoded d;
+    if (!in) return d;
+    d.width = in->spec().width, d.height = in->spec().height, d.channels = in->spec().nchannels;
+    d.pixels.resize(size_t(d.width) * size_t(d.height) * size_t(d.channels));
+    EXPECT_TRUE(in->read_image(0, 0, 0, d.channels, OIIO::TypeDesc::FLOAT, d.pixels.data()));
+    return d;
+}
+
+void expectSame(const Decoded& ours, const Decoded& oiio, float tolerance) {
+    ASSERT_EQ(ours.width, oiio.width);
+    ASSERT_EQ(ours.height, oiio.height);
+    ASSERT_EQ(ours.channels, oiio.channels);
+    ASSERT_EQ(ours.pixels.size(), oiio.pixels.size());
+    float worst = 0;
+    for (size_t i = 0; i < ours.pixels.size(); ++i) worst = std::max(worst, std::abs(ours.pixels[i] - oiio.pixels[i]));
+    EXPECT_LE(worst, tolerance);
+}
+
+struct IntegerCase {
+    const char* name;
+    int channels;
+    OIIO::TypeDesc stored;
+};
+
+class IntegerPng : public ::testing::TestWithParam<IntegerCase> {};
+
+TEST_P(IntegerPng, ReadsAsOpenImageIoDoes) {
+    const IntegerCase c = GetParam();
+    const fs::path path = tempPath(std::string(c.name) + ".png");
+    writeWithOiio(path, 23, 11, c.channels, c.stored, pattern(23, 11, c.channels));
+    expectSame(pbr::codec::readPng(path), readWithOiio(path), 0.0f);
+    fs::remove(path);
+}
+
+INSTANTIATE_TEST_SUITE_P(Layouts, IntegerPng,
+                         ::testing::Values(IntegerCase{"grey8", 1, OIIO::TypeDesc::UINT8},
+                                           IntegerCase{"greyalpha8", 2, OIIO::TypeDesc::UINT8},
+                                           IntegerCase{"rgb8", 3, OIIO::TypeDesc::UINT8},
+                                           IntegerCase{"rgba8", 4, OIIO::TypeDesc::UINT8},
+                                           IntegerCase{"grey16", 1, OIIO::TypeDesc::UINT16},
+                                           IntegerCase{"rgba16", 4, OIIO::TypeDesc::UINT16}),
+                         [](const auto& p) { return std::string(p.param.name); });
+
+TEST(Codecs, JpegReadsAsOpenImageIoDoes) {
+    const fs::path path = tempPath("rgb.jpg");
+    writeWithOiio(path, 32, 16, 3, OIIO::TypeDesc::UINT8, pattern(32, 16, 3));
+    // Both decode with libjpeg-turbo's default (islow) IDCT: identical bytes.
+    expectSame(pbr::codec::readJpeg(path), readWithOiio(path), 0.0f);
+    fs::remove(path);
+}
+
+TEST(Codecs, HalfAndFloatExrReadAsOpenImageIoDoes) {
+    for (OIIO::TypeDesc stored : {OIIO::TypeDesc::HALF, OIIO::TypeDesc::FLOAT}) {
+        const fs::path path = tempPath("rgba.exr");
+        std::vector<float> px = pattern(17, 9, 4);
+        for (float& v : px) v = v * 40.0f - 3.0f;  // HDR and negative values survive
+        writeWithOiio(path, 17, 9, 4, stored, px);
+        expectSame(pbr::codec::readExr(path), readWithOiio(path), 0.0f);
+        fs::remove(path);
+    }
+}
+
+TEST(Codecs, HdrPanoramaReadsAsOpenImageIoDoes) {
+    const fs::path root = pbr::test::assetRoot();
+    if (root.empty()) GTEST_SKIP() << "shared assets absent (set PBRENDER_ASSET_ROOT)";
+    const fs::path path = root / "environments" / "royal_esplanade_1k.hdr";
+    Decoded oiio = readWithOiio(path);
+    // OpenImageIO and stb_image expand RGBE identically up to float rounding.
+    float peak = 0;
+    for (float v : oiio.pixels) peak = std::max(peak, v);
+    expectSame(pbr::codec::readHdr(path), oiio, peak * 1e-6f);
+}
+
+TEST(Codecs, WrittenPngAndExrReadBackInOpenImageIo) {
+    const std::vector<float> px = pattern(13, 7, 4);
+    std::vector<uint8_t> bytes(px.size());
+    for (size_t i = 0; i < px.size(); ++i) bytes[i] = uint8_t(std::lround(px[i] * 255.0f));
+    const fs::path png = tempPath("ours.png");
+    pbr::codec::writePng(png, png, bytes.data(), 13, 7, 4, {{"Software", "pbrender test"}}, 6);
+    Decoded back = readWithOiio(png);
+    EXPECT_EQ(back.channels, 4);
+    expectSame(back, Decoded{13, 7, 4, false, px}, 1e-6f);  // v/255 in float, both ways
+    auto in = OIIO::ImageInput::open(png.string());
+    ASSERT_TRUE(in);
+    EXPECT_EQ(in->spec().get_string_attribute("Software"), "pbrender test");
+
+    const fs::path exr = tempPath("ours.exr");
+    pbr::codec::writeExr(exr, exr, px.data(), 13, 7, {.channelNames = {"R", "G", "B", "A"}, .fullFloat = true}, {});
+    expectSame(readWithOiio(exr), Decoded{13, 7, 4, true, px}, 0.0f);
+    fs::remove(png);
+    fs::remove(exr);
+}
+
+// A 69-byte PNG may claim 65535²: it is refused from its header, naming the file.
+TEST(Codecs, AnImageClaimingTooManyPixelsIsRefusedBeforeDecoding) {
+    const fs::path path = tempPath("liar.png");
+    {
+        std::vector<uint8_t> one = {0, 0, 0, 255};
+        std::vector<uint8_t> png = pbr::codec::encodePng(one.data(), 1, 1, 4, 6);
+        // IHDR (bytes 12-28: type and data) with width and height 65535, and its CRC recomputed.
+        for (int i : {16, 20}) png[size_t(i)] = 0, png[size_t(i) + 1] = 0, png[size_t(i) + 2] = 0xFF, png[size_t(i) + 3] = 0xFF;
+        const uLong crc = crc32(0, png.data() + 12, 17);
+        for (int i = 0; i < 4; ++i) png[size_t(29 + i)] = uint8_t(crc >> (24 - 8 * i));
+        std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(png.data()), std::streamsize(png.size()));
+    }
+    try {
+        pbr::readImage(path);
+        FAIL() << "expected InputError";
+    } catch (const pbr::InputError& e) {
+        EXPECT_NE(std::string(e.what()).find(path.string()), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("65535x65535 pixels: the limit is"), std::string::npos) << e.what();
+    }
+    fs::remove(path);
+}
+
+}  // namespace
