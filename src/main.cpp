@@ -1,7 +1,8 @@
 // pbrender's entry point: parses the command line and maps exceptions to exit codes.
-#include <cstdio>
-#include <exception>
-
 #include "cli/app.h"
+#include "core/huge_pages.h"
 
-int main(int argc, char** argv) { return pbr::cli::runApp(argc, argv); }
+int main(int argc, char** argv) {
+    pbr::reexecWithHugePages(argc, argv);
+    return pbr::cli::runApp(argc, argv);
+}

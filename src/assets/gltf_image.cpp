@@ -7,6 +7,8 @@
 #include <utility>
 #include <thread>
 
+#include "image/codecs.h"
+
 namespace pbr::gltf {
 namespace {
 
@@ -89,6 +91,12 @@ std::vector<ImageData> decodeImages(const Context& ctx, const std::vector<int>& 
             if (!errors[k].empty()) continue;
             if (size == 0 || size > size_t(std::numeric_limits<int>::max())) {
                 errors[k] = "could not be read (missing file or empty data)";
+                continue;
+            }
+            // JPEG with libjpeg-turbo (image/codecs.h), everything else with tinygltf's stb_image.
+            if (size >= 3 && bytes[0] == 0xFF && bytes[1] == 0xD8 && bytes[2] == 0xFF) {
+                if (!codec::decodeJpegRgba8({bytes, size}, out[k].width, out[k].height, out[k].rgba, errors[k]))
+                    errors[k] = "cannot decode JPEG: " + errors[k];
                 continue;
             }
             tinygltf::Image decoded;

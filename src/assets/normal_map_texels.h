@@ -5,12 +5,14 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 namespace pbr {
 
 // Re-encodes RGBA8 texels (xyz = n·0.5 + 0.5) as the nearest 8-bit encoding of n/|n|; alpha is
 // kept. A (near-)zero vector becomes +Z (the flat normal).
+void renormalizeNormalTexels(std::span<uint8_t> rgba);  // in place
 std::vector<uint8_t> renormalizedNormalTexels(const std::vector<uint8_t>& rgba);
 
 }  // namespace pbr

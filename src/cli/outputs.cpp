@@ -2,6 +2,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/parallel_for.h"
 
 namespace pbr::cli {
 
@@ -18,14 +19,16 @@ void checkOutputs(const std::vector<std::filesystem::path>& outputs) {
 
 void writeOutputs(const std::vector<std::filesystem::path>& outputs, const Image& linear, const Image* withAovs,
                   const OutputSettings& settings) {
-    for (const auto& path : outputs) {
+    // Each file is encoded on its own core (PNG's zlib and EXR's ZIP take about as long).
+    parallelFor(outputs.size(), [&](size_t i) {
+        const std::filesystem::path& path = outputs[i];
         switch (*outputKindFor(path)) {
             case OutputKind::Exr:
                 writeExr(path, withAovs ? *withAovs : linear, settings.metadata, settings.exr);
                 break;
             case OutputKind::Png: writePng(path, linear, settings.metadata, settings.display); break;
         }
-    }
+    });
 }
 
 }  // namespace pbr::cli

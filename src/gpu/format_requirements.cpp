@@ -8,12 +8,10 @@ const std::vector<FormatNeed>& requiredFormatFeatures() {
         {vk::Format::eR32G32B32A32Sfloat, F::eColorAttachment | F::eColorAttachmentBlend | F::eTransferSrc,
          "the colour render target"},
         {vk::Format::eD32Sfloat, F::eDepthStencilAttachment, "the depth buffer"},
-        {vk::Format::eR8G8B8A8Unorm, F::eSampledImage | F::eSampledImageFilterLinear | F::eBlitSrc | F::eBlitDst |
-                                         F::eTransferDst,
-         "linear textures and their blitted mips"},
-        {vk::Format::eR8G8B8A8Srgb, F::eSampledImage | F::eSampledImageFilterLinear | F::eBlitSrc | F::eBlitDst |
-                                        F::eTransferDst,
-         "sRGB textures and their blitted mips"},
+        {vk::Format::eR8G8B8A8Unorm, F::eSampledImage | F::eSampledImageFilterLinear | F::eTransferDst,
+         "linear textures"},
+        {vk::Format::eR8G8B8A8Srgb, F::eSampledImage | F::eSampledImageFilterLinear | F::eTransferDst,
+         "sRGB textures"},
         {vk::Format::eR32G32B32A32Sfloat,
          F::eSampledImage | F::eSampledImageFilterLinear | F::eStorageImage | F::eTransferSrc | F::eTransferDst,
          "environment cube maps and the split-sum prefilter"},

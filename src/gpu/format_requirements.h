@@ -1,5 +1,5 @@
 // The format features pbrender relies on, checked per device instead of assumed: lavapipe has
-// them all, but a GPU may lack e.g. linear filtering of RGBA32F or blits of sRGB textures. A
+// them all, but a GPU may lack e.g. linear filtering of RGBA32F or transfers into sRGB textures. A
 // device that lacks one is reported unusable (with the reason) rather than used with undefined
 // results.
 #pragma once
@@ -18,7 +18,7 @@ struct FormatNeed {
     const char* use;                  // for the message
 };
 
-// Every (format, features) pbrender's passes use: render targets, textures and their blit mips,
+// Every (format, features) pbrender's passes use: render targets, textures,
 // environment cubes, the split-sum prefilter and BRDF table.
 const std::vector<FormatNeed>& requiredFormatFeatures();
 

@@ -80,65 +80,29 @@ void barrierTransferToHost(const vk::raii::CommandBuffer& cmd) {
 
 namespace {
 
-void barrierMip(const vk::raii::CommandBuffer& cmd, const Image& image, uint32_t mip,
-                vk::ImageLayout from, vk::ImageLayout to) {
-    const vk::ImageMemoryBarrier2 barrier{
-        .srcStageMask = vk::PipelineStageFlagBits2::eAllTransfer,
-        .srcAccessMask = vk::AccessFlagBits2::eTransferWrite,
-        .dstStageMask = vk::PipelineStageFlagBits2::eAllTransfer,
-        .dstAccessMask = vk::AccessFlagBits2::eTransferRead | vk::AccessFlagBits2::eTransferWrite,
-        .oldLayout = from,
-        .newLayout = to,
-        .image = *image.image,
-        .subresourceRange = {vk::ImageAspectFlagBits::eColor, mip, 1, 0, image.layers}};
-    cmd.pipelineBarrier2({.imageMemoryBarrierCount = 1, .pImageMemoryBarriers = &barrier});
-}
-
 vk::Extent2D mipExtent(vk::Extent2D e, uint32_t mip) {
     return {std::max(1u, e.width >> mip), std::max(1u, e.height >> mip)};
 }
 
 }  // namespace
 
-void uploadWithMips(Context& ctx, const Image& image, std::span<const std::byte> data) {
-    Buffer staging = createHostBuffer(ctx, data, vk::BufferUsageFlagBits::eTransferSrc);
-    ctx.submitAndWait([&](const vk::raii::CommandBuffer& cmd) {
-        transition(cmd, image, vk::ImageLayout::eUndefined, vk::ImageLayout::eTransferDstOptimal);
-        const vk::BufferImageCopy region{
-            .imageSubresource = {vk::ImageAspectFlagBits::eColor, 0, 0, image.layers},
-            .imageExtent = {image.extent.width, image.extent.height, 1}};
-        cmd.copyBufferToImage(*staging.buffer, *image.image, vk::ImageLayout::eTransferDstOptimal, region);
-        for (uint32_t mip = 1; mip < image.mipLevels; ++mip) {
-            barrierMip(cmd, image, mip - 1, vk::ImageLayout::eTransferDstOptimal,
-                       vk::ImageLayout::eTransferSrcOptimal);
-            const vk::Extent2D src = mipExtent(image.extent, mip - 1), dst = mipExtent(image.extent, mip);
-            const vk::ImageBlit blit{
-                .srcSubresource = {vk::ImageAspectFlagBits::eColor, mip - 1, 0, image.layers},
-                .srcOffsets = std::array{vk::Offset3D{0, 0, 0}, vk::Offset3D{int(src.width), int(src.height), 1}},
-                .dstSubresource = {vk::ImageAspectFlagBits::eColor, mip, 0, image.layers},
-                .dstOffsets = std::array{vk::Offset3D{0, 0, 0}, vk::Offset3D{int(dst.width), int(dst.height), 1}}};
-            cmd.blitImage(*image.image, vk::ImageLayout::eTransferSrcOptimal, *image.image,
-                          vk::ImageLayout::eTransferDstOptimal, blit, vk::Filter::eLinear);
-            barrierMip(cmd, image, mip - 1, vk::ImageLayout::eTransferSrcOptimal,
-                       vk::ImageLayout::eTransferDstOptimal);
-        }
-        transition(cmd, image, vk::ImageLayout::eTransferDstOptimal, vk::ImageLayout::eShaderReadOnlyOptimal);
-    });
+void uploadLevels(Context& ctx, const Image& image, std::span<const std::span<const std::byte>> levels) {
+    std::vector<vk::DeviceSize> offsets{0};
+    for (const auto& level : levels) offsets.push_back(offsets.back() + level.size());
+    Buffer staging = createHostBuffer(ctx, offsets.back(), vk::BufferUsageFlagBits::eTransferSrc);
+    for (size_t mip = 0; mip < levels.size(); ++mip)
+        std::memcpy(static_cast<std::byte*>(staging.mapped) + offsets[mip], levels[mip].data(), levels[mip].size());
+    copyLevelsToImage(ctx, image, staging, offsets);
 }
 
-void uploadLevels(Context& ctx, const Image& image, std::span<const std::span<const std::byte>> levels) {
-    size_t total = 0;
-    for (const auto& level : levels) total += level.size();
-    Buffer staging = createHostBuffer(ctx, total, vk::BufferUsageFlagBits::eTransferSrc);
+void copyLevelsToImage(Context& ctx, const Image& image, const Buffer& staging,
+                       std::span<const vk::DeviceSize> levelOffsets) {
     std::vector<vk::BufferImageCopy> regions;
-    size_t offset = 0;
-    for (uint32_t mip = 0; mip < levels.size(); ++mip) {
-        std::memcpy(static_cast<std::byte*>(staging.mapped) + offset, levels[mip].data(), levels[mip].size());
+    for (uint32_t mip = 0; mip + 1 < levelOffsets.size(); ++mip) {
         const vk::Extent2D e = mipExtent(image.extent, mip);
-        regions.push_back({.bufferOffset = offset,
+        regions.push_back({.bufferOffset = levelOffsets[mip],
                            .imageSubresource = {vk::ImageAspectFlagBits::eColor, mip, 0, image.layers},
                            .imageExtent = {e.width, e.height, 1}});
-        offset += levels[mip].size();
     }
     ctx.submitAndWait([&](const vk::raii::CommandBuffer& cmd) {
         transition(cmd, image, vk::ImageLayout::eUndefined, vk::ImageLayout::eTransferDstOptimal);

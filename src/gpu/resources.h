@@ -52,11 +52,12 @@ void transition(const vk::raii::CommandBuffer& cmd, const Image& image, vk::Imag
 // record it after every copy whose result the CPU reads.
 void barrierTransferToHost(const vk::raii::CommandBuffer& cmd);
 
-// Uploads `data` (tightly packed, level 0 of every layer, layer-major) through a staging buffer,
-// then fills the remaining mips by linear blits; leaves the image SHADER_READ_ONLY_OPTIMAL.
-void uploadWithMips(Context& ctx, const Image& image, std::span<const std::byte> data);
-
 // Uploads every mip level given (levels[m] holds all layers of mip m); SHADER_READ_ONLY_OPTIMAL.
 void uploadLevels(Context& ctx, const Image& image, std::span<const std::span<const std::byte>> levels);
+
+// Copies mip m from staging bytes [levelOffsets[m], levelOffsets[m + 1]) (all layers); the image
+// ends SHADER_READ_ONLY_OPTIMAL. For callers that build the levels in a reused staging buffer.
+void copyLevelsToImage(Context& ctx, const Image& image, const Buffer& staging,
+                       std::span<const vk::DeviceSize> levelOffsets);
 
 }  // namespace pbr::gpu

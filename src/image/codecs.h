@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,15 @@ Decoded readJpeg(const std::filesystem::path& path, bool headerOnly = false);
 // Channels R, G, B, A (those present; a lone Y is grey) first, then the others in file order.
 Decoded readExr(const std::filesystem::path& path, bool headerOnly = false);
 Decoded readHdr(const std::filesystem::path& path, bool headerOnly = false);
+
+// The most pixels a decoder allocates for (16384²); image_io.h's kMaxImagePixels is the same.
+inline constexpr long long kMaxDecodedPixels = 16384LL * 16384LL;
+
+// A JPEG in memory (a glTF texture) straight to 8-bit RGBA (grey expanded, alpha 255) with
+// libjpeg-turbo: 2-3× faster than stb_image, and the decoder OpenImageIO and browsers use. false
+// with `error` set when it cannot be decoded.
+bool decodeJpegRgba8(std::span<const uint8_t> bytes, int& width, int& height, std::vector<uint8_t>& rgba,
+                     std::string& error);
 
 // 8-bit PNG of `channels` (1-4) interleaved bytes, metadata as tEXt chunks, an sRGB chunk.
 // zlibLevel 0-9; `target` names the file in errors (path may be a temporary name).

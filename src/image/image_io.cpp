@@ -11,6 +11,8 @@
 
 namespace fs = std::filesystem;
 
+static_assert(pbr::kMaxImagePixels == pbr::codec::kMaxDecodedPixels, "one pixel limit for every reader");
+
 namespace pbr {
 namespace {
 

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstring>
 #include <memory>
+#include <span>
 
 #include "core/error.h"
 #include "image/codecs.h"
@@ -40,6 +41,15 @@ bool startJpeg(jpeg_decompress_struct& cinfo, JpegError& err, FILE* f) {
     return true;
 }
 
+bool startJpegInMemory(jpeg_decompress_struct& cinfo, JpegError& err, std::span<const uint8_t> bytes) {
+    if (setjmp(err.jump)) return false;
+    jpeg_create_decompress(&cinfo);
+    jpeg_mem_src(&cinfo, bytes.data(), static_cast<unsigned long>(bytes.size()));
+    jpeg_read_header(&cinfo, TRUE);
+    cinfo.out_color_space = JCS_EXT_RGBA;  // libjpeg-turbo expands grey and YCbCr, alpha 255
+    return true;
+}
+
 bool decodeJpeg(jpeg_decompress_struct& cinfo, JpegError& err, unsigned char* pixels, size_t rowBytes) {
     if (setjmp(err.jump)) return false;
     jpeg_start_decompress(&cinfo);
@@ -51,19 +61,52 @@ bool decodeJpeg(jpeg_decompress_struct& cinfo, JpegError& err, unsigned char* pi
     return true;
 }
 
+// A decompressor whose errors longjmp to the setjmp of the function using it.
+struct Decompressor {
+    jpeg_decompress_struct cinfo{};
+    JpegError err{};
+    Decompressor() {
+        cinfo.err = jpeg_std_error(&err.base);
+        err.base.error_exit = onJpegError;
+    }
+    ~Decompressor() { jpeg_destroy_decompress(&cinfo); }
+    Decompressor(const Decompressor&) = delete;
+    Decompressor& operator=(const Decompressor&) = delete;
+};
+
 }  // namespace
+
+bool decodeJpegRgba8(std::span<const uint8_t> bytes, int& width, int& height, std::vector<uint8_t>& rgba,
+                     std::string& error) {
+    Decompressor d;
+    if (!startJpegInMemory(d.cinfo, d.err, bytes)) {
+        error = d.err.message;
+        return false;
+    }
+    if (d.cinfo.jpeg_color_space == JCS_CMYK || d.cinfo.jpeg_color_space == JCS_YCCK) {
+        error = "CMYK JPEGs are not supported: convert it to RGB";
+        return false;
+    }
+    width = int(d.cinfo.image_width), height = int(d.cinfo.image_height);
+    const double pixels = double(width) * double(height);
+    if (pixels > double(kMaxDecodedPixels)) {
+        error = "JPEG of " + std::to_string(width) + "x" + std::to_string(height) + " pixels: the limit is 16384x16384";
+        return false;
+    }
+    rgba.resize(size_t(width) * size_t(height) * 4);
+    if (!decodeJpeg(d.cinfo, d.err, rgba.data(), size_t(width) * 4)) {
+        error = d.err.message;
+        return false;
+    }
+    return true;
+}
 
 Decoded readJpeg(const fs::path& path, bool headerOnly) {
     std::unique_ptr<FILE, int (*)(FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
     if (!f) throw InputError(path.string(), std::string("cannot open: ") + std::strerror(errno));
-    jpeg_decompress_struct cinfo{};
-    JpegError err{};
-    cinfo.err = jpeg_std_error(&err.base);
-    err.base.error_exit = onJpegError;
-    struct Destroy {
-        jpeg_decompress_struct& c;
-        ~Destroy() { jpeg_destroy_decompress(&c); }
-    } destroy{cinfo};
+    Decompressor d;
+    jpeg_decompress_struct& cinfo = d.cinfo;
+    JpegError& err = d.err;
     if (!startJpeg(cinfo, err, f.get()))
         throw InputError(path.string(), std::string("cannot read JPEG: ") + err.message);
     if (cinfo.jpeg_color_space == JCS_CMYK || cinfo.jpeg_color_space == JCS_YCCK)

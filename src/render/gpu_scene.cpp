@@ -3,10 +3,13 @@
 #include <algorithm>
 #include <cstring>
 #include <map>
+#include <mutex>
 #include <set>
 
 #include "assets/normal_map_texels.h"
-#include "core/mip_levels.h"
+#include "core/error.h"
+#include "core/parallel_for.h"
+#include "image/mip_chain.h"
 #include "shared/gpu_types.h"
 
 namespace pbr {
@@ -40,19 +43,67 @@ vk::raii::Sampler createSampler(const gpu::Context& ctx, const Sampler& s) {
          .maxLod = s.mipmaps ? VK_LOD_CLAMP_NONE : 0.0f});
 }
 
-gpu::Image uploadTexture(gpu::Context& ctx, const ImageData& data, TexelEncoding encoding) {
-    const uint32_t w = uint32_t(data.width), h = uint32_t(data.height);
-    gpu::Image image = gpu::createImage(
-        ctx, {.format = encoding == TexelEncoding::Srgb ? vk::Format::eR8G8B8A8Srgb : vk::Format::eR8G8B8A8Unorm,
-              .extent = {w, h},
-              .mipLevels = uint32_t(fullMipCount(int(w), int(h))),
-              .usage = vk::ImageUsageFlagBits::eSampled | vk::ImageUsageFlagBits::eTransferDst |
-                       vk::ImageUsageFlagBits::eTransferSrc});
-    // Mips of a normal map average unit vectors, so their shortening measures the normals' spread.
-    if (encoding == TexelEncoding::UnitVector) gpu::uploadWithMips(ctx, image, bytesOf(renormalizedNormalTexels(data.rgba)));
-    else gpu::uploadWithMips(ctx, image, bytesOf(data.rgba));
-    return image;
+// Scratch memory for texture uploads, reused from one texture to the next: on a CPU driver every
+// fresh allocation's pages are faulted in again, which costs more than building the mips. The mips
+// are built in ordinary memory, not in the staging buffer, which a GPU may map write-combined.
+class UploadScratchPool {
+  public:
+    struct Scratch {
+        std::vector<uint8_t> chain;
+        gpu::Buffer staging;
+    };
+    explicit UploadScratchPool(gpu::Context& ctx) : ctx_(ctx) {}
+    Scratch acquire(size_t bytes) {
+        std::lock_guard lock(mutex_);
+        Scratch s;
+        if (!free_.empty()) {
+            s = std::move(free_.back());
+            free_.pop_back();
+        }
+        if (s.staging.size < bytes) s.staging = gpu::createHostBuffer(ctx_, bytes, vk::BufferUsageFlagBits::eTransferSrc);
+        s.chain.resize(bytes);
+        return s;
+    }
+    void release(Scratch s) {
+        std::lock_guard lock(mutex_);
+        free_.push_back(std::move(s));
+    }
+
+  private:
+    gpu::Context& ctx_;
+    std::mutex mutex_;
+    std::vector<Scratch> free_;
+};
+
+// Builds the texture's mip chain on the CPU (image/mip_chain.h) and fills its staging buffer.
+// Normal maps are renormalised first: their mips average unit vectors, so the shortening measures
+// the normals' spread.
+std::vector<vk::DeviceSize> stageTexture(const ImageData& data, TexelEncoding encoding, UploadScratchPool::Scratch& s) {
+    const std::vector<size_t> offsets = rgba8MipOffsets(data.width, data.height);
+    std::copy(data.rgba.begin(), data.rgba.end(), s.chain.begin());
+    if (encoding == TexelEncoding::UnitVector) renormalizeNormalTexels(std::span(s.chain).first(data.rgba.size()));
+    buildRgba8Mips(s.chain, data.width, data.height, encoding == TexelEncoding::Srgb);
+    std::memcpy(s.staging.mapped, s.chain.data(), offsets.back());
+    return {offsets.begin(), offsets.end()};
 }
+
+gpu::Image createTexture(gpu::Context& ctx, const ImageData& data, TexelEncoding encoding) {
+    return gpu::createImage(
+        ctx, {.format = encoding == TexelEncoding::Srgb ? vk::Format::eR8G8B8A8Srgb : vk::Format::eR8G8B8A8Unorm,
+              .extent = {uint32_t(data.width), uint32_t(data.height)},
+              .mipLevels = uint32_t(rgba8MipOffsets(data.width, data.height).size() - 1),
+              .usage = vk::ImageUsageFlagBits::eSampled | vk::ImageUsageFlagBits::eTransferDst});
+}
+
+// A material's texture slots in binding order (shaders/shared: kTextureSlots).
+std::array<const TextureSlot*, 5> textureSlots(const Material& m) {
+    return {&m.baseColor, &m.metallicRoughness, &m.normal, &m.occlusion, &m.emissive};
+}
+
+// How each of textureSlots' slots decodes its texels.
+constexpr std::array<TexelEncoding, 5> kSlotEncodings = {TexelEncoding::Srgb, TexelEncoding::Linear,
+                                                         TexelEncoding::UnitVector, TexelEncoding::Linear,
+                                                         TexelEncoding::Srgb};
 
 void writeTransform(shader::MaterialUniforms& u, int slot, const TextureSlot& tex) {
     const glm::mat3 m = tex.transform.matrix();
@@ -68,7 +119,7 @@ shader::MaterialUniforms materialUniforms(const Material& m, bool hasTangents) {
     const int mode = m.alphaMode == AlphaMode::Mask ? shader::kAlphaMask
                      : m.alphaMode == AlphaMode::Blend ? shader::kAlphaBlend : shader::kAlphaOpaque;
     u.alpha = {m.alphaCutoff, float(mode), m.doubleSided ? 1.0f : 0.0f, 0.0f};
-    const TextureSlot* slots[] = {&m.baseColor, &m.metallicRoughness, &m.normal, &m.occlusion, &m.emissive};
+    const auto slots = textureSlots(m);
     int mask = 0;
     for (int i = 0; i < 5; ++i) {
         if (slots[i]->present()) mask |= 1 << i;
@@ -92,7 +143,8 @@ DefaultTextures::DefaultTextures(gpu::Context& ctx) {
                                    .extent = {1, 1},
                                    .usage = vk::ImageUsageFlagBits::eSampled | vk::ImageUsageFlagBits::eTransferDst});
     const std::vector<uint8_t> pixel = {255, 255, 255, 255};
-    gpu::uploadWithMips(ctx, white, bytesOf(pixel));
+    const std::array levels = {bytesOf(pixel)};
+    gpu::uploadLevels(ctx, white, levels);
     sampler = createSampler(ctx, Sampler{});
     clampSampler = createSampler(ctx, Sampler{.mipmaps = false, .wrapS = Wrap::ClampToEdge, .wrapT = Wrap::ClampToEdge});
 }
@@ -172,18 +224,55 @@ GpuScene uploadScene(gpu::Context& ctx, const Pipelines& pipelines, const Defaul
         gpu::createHostBuffer(ctx, gpuScene.materialStride * setCount, vk::BufferUsageFlagBits::eUniformBuffer);
 
     // Textures per (image, encoding) and samplers per glTF sampler, in the model's shared GpuModel.
+    // Missing textures get their mip chains built on all cores; each is uploaded (one submission at
+    // a time) as soon as it is built, so that at most one chain per core is held at once.
+    struct PendingTexture {
+        size_t model;
+        int image;
+        TexelEncoding encoding;
+    };
+    std::vector<PendingTexture> pending;
+    std::set<std::tuple<const GpuModel*, int, TexelEncoding>> seen;
+    for (const GpuScene::MaterialKey& key : gpuScene.materials) {
+        const auto slots = textureSlots(materialOf(scene.models[key.model].model, key.material));
+        for (size_t s = 0; s < slots.size(); ++s) {
+            const GpuModel* gm = gpuScene.models[key.model].get();
+            if (slots[s]->present() && !gm->textures.contains({slots[s]->image, kSlotEncodings[s]}) &&
+                seen.insert({gm, slots[s]->image, kSlotEncodings[s]}).second)
+                pending.push_back({key.model, slots[s]->image, kSlotEncodings[s]});
+        }
+    }
+    auto imageOf = [&](const PendingTexture& t) -> const ImageData& {
+        return scene.models[t.model].model.images[size_t(t.image)];
+    };
+    // Largest first, so that the first scratch buffers fit every later texture.
+    std::stable_sort(pending.begin(), pending.end(), [&](const PendingTexture& a, const PendingTexture& b) {
+        return imageOf(a).rgba.size() > imageOf(b).rgba.size();
+    });
+    UploadScratchPool scratchPool(ctx);
+    std::mutex uploading;
+    parallelFor(pending.size(), [&](size_t i) {
+        const PendingTexture& t = pending[i];
+        const ImageData& data = imageOf(t);
+        UploadScratchPool::Scratch scratch = scratchPool.acquire(rgba8MipOffsets(data.width, data.height).back());
+        const std::vector<vk::DeviceSize> offsets = stageTexture(data, t.encoding, scratch);
+        {
+            std::lock_guard lock(uploading);
+            gpu::Image image = createTexture(ctx, data, t.encoding);
+            gpu::copyLevelsToImage(ctx, image, scratch.staging, offsets);
+            gpuScene.models[t.model]->textures.emplace(std::pair{t.image, t.encoding}, std::move(image));
+            ++gpuScene.textureUploads;
+        }
+        scratchPool.release(std::move(scratch));
+    });
     std::map<const GpuModel*, std::set<std::pair<int, TexelEncoding>>> used;
     auto textureFor = [&](size_t mi, const TextureSlot& slot,
                           TexelEncoding encoding) -> std::pair<vk::ImageView, vk::Sampler> {
         if (!slot.present()) return {*defaults.white.view, *defaults.sampler};
         const Model& model = scene.models[mi].model;
         GpuModel& gm = *gpuScene.models[mi];
-        auto it = gm.textures.find({slot.image, encoding});
-        if (it == gm.textures.end()) {
-            it = gm.textures.emplace(std::pair{slot.image, encoding}, uploadTexture(ctx, model.images[size_t(slot.image)], encoding))
-                     .first;
-            ++gpuScene.textureUploads;
-        }
+        const auto it = gm.textures.find({slot.image, encoding});
+        PBR_CHECK(it != gm.textures.end(), "uploadScene: a texture was not uploaded");
         used[&gm].insert({slot.image, encoding});
         vk::Sampler sampler = *defaults.sampler;
         if (slot.sampler >= 0) {
@@ -201,14 +290,11 @@ GpuScene uploadScene(gpu::Context& ctx, const Pipelines& pipelines, const Defaul
     for (size_t i = 0; i < gpuScene.materials.size(); ++i) {
         const GpuScene::MaterialKey& key = gpuScene.materials[i];
         const Material& material = materialOf(scene.models[key.model].model, key.material);
-        const TextureSlot* slots[] = {&material.baseColor, &material.metallicRoughness, &material.normal,
-                                      &material.occlusion, &material.emissive};
-        using enum TexelEncoding;
-        const TexelEncoding encodings[] = {Srgb, Linear, UnitVector, Linear, Srgb};
+        const auto slots = textureSlots(material);
         std::array<vk::DescriptorImageInfo, Bindings::kTextureSlots> images;
-        for (int s = 0; s < 5; ++s) {
-            auto [view, sampler] = textureFor(key.model, *slots[s], encodings[s]);
-            images[size_t(s)] = {.sampler = sampler, .imageView = view, .imageLayout = vk::ImageLayout::eShaderReadOnlyOptimal};
+        for (size_t s = 0; s < slots.size(); ++s) {
+            auto [view, sampler] = textureFor(key.model, *slots[s], kSlotEncodings[s]);
+            images[s] = {.sampler = sampler, .imageView = view, .imageLayout = vk::ImageLayout::eShaderReadOnlyOptimal};
         }
         const vk::DescriptorBufferInfo bufferInfo{.buffer = *gpuScene.materialUniforms.buffer,
                                                   .offset = i * gpuScene.materialStride,

@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <iterator>
 
 #include "core/error.h"
 #include "image/image_io.h"
@@ -99,6 +100,39 @@ TEST(Codecs, JpegReadsAsOpenImageIoDoes) {
     // Both decode with libjpeg-turbo's default (islow) IDCT: identical bytes.
     expectSame(pbr::codec::readJpeg(path), readWithOiio(path), 0.0f);
     fs::remove(path);
+}
+
+// glTF textures: JPEG bytes in memory straight to RGBA8, grey expanded, alpha 255.
+TEST(Codecs, JpegInMemoryDecodesToRgba8AsOpenImageIoReadsIt) {
+    for (int channels : {1, 3}) {
+        const fs::path path = tempPath("mem.jpg");
+        writeWithOiio(path, 24, 8, channels, OIIO::TypeDesc::UINT8, pattern(24, 8, channels));
+        std::ifstream in(path, std::ios::binary);
+        const std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        int w = 0, h = 0;
+        std::vector<uint8_t> rgba;
+        std::string error;
+        ASSERT_TRUE(pbr::codec::decodeJpegRgba8(bytes, w, h, rgba, error)) << error;
+        const Decoded oiio = readWithOiio(path);
+        ASSERT_EQ(w, 24);
+        ASSERT_EQ(h, 8);
+        int worst = 0;
+        for (size_t i = 0; i < size_t(w * h); ++i) {
+            for (size_t c = 0; c < 3; ++c) {
+                const float v = oiio.pixels[i * size_t(channels) + (channels == 1 ? 0 : c)];
+                worst = std::max(worst, std::abs(int(rgba[i * 4 + c]) - int(std::lround(v * 255.0f))));
+            }
+            EXPECT_EQ(rgba[i * 4 + 3], 255);
+        }
+        EXPECT_EQ(worst, 0) << channels << " channels";
+        fs::remove(path);
+    }
+    int w = 0, h = 0;
+    std::vector<uint8_t> rgba;
+    std::string error;
+    const std::vector<uint8_t> truncated = {0xFF, 0xD8, 0xFF, 0xE0, 0x00};
+    EXPECT_FALSE(pbr::codec::decodeJpegRgba8(truncated, w, h, rgba, error));
+    EXPECT_FALSE(error.empty());
 }
 
 TEST(Codecs, HalfAndFloatExrReadAsOpenImageIoDoes) {

@@ -26,10 +26,10 @@ TEST(FormatRequirements, MissingLinearFilteringOfFloatCubesIsNamed) {
     EXPECT_THAT(missing[0], HasSubstr("SampledImageFilterLinear"));
 }
 
-TEST(FormatRequirements, BlitsOfSrgbTexturesAreRequired) {
+TEST(FormatRequirements, UploadsOfSrgbTexturesAreRequired) {
     const auto missing = pbr::gpu::missingFormatFeatures([](vk::Format f) {
         vk::FormatFeatureFlags all = ~vk::FormatFeatureFlags();
-        if (f == vk::Format::eR8G8B8A8Srgb) all &= ~vk::FormatFeatureFlags(vk::FormatFeatureFlagBits::eBlitDst);
+        if (f == vk::Format::eR8G8B8A8Srgb) all &= ~vk::FormatFeatureFlags(vk::FormatFeatureFlagBits::eTransferDst);
         return all;
     });
     ASSERT_EQ(missing.size(), 1u);
