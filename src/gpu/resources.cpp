@@ -10,10 +10,11 @@ Buffer createHostBuffer(const Context& ctx, vk::DeviceSize size, vk::BufferUsage
     buf.size = std::max<vk::DeviceSize>(size, 4);
     buf.buffer = ctx.device().createBuffer({.size = buf.size, .usage = usage});
     const auto req = buf.buffer.getMemoryRequirements();
-    buf.memory = ctx.device().allocateMemory(
-        {.allocationSize = req.size,
-         .memoryTypeIndex = ctx.memoryType(req.memoryTypeBits, vk::MemoryPropertyFlagBits::eHostVisible |
-                                                                   vk::MemoryPropertyFlagBits::eHostCoherent)});
+    const uint32_t type = ctx.memoryType(req.memoryTypeBits, vk::MemoryPropertyFlagBits::eHostVisible |
+                                                                 vk::MemoryPropertyFlagBits::eHostCoherent);
+    buf.memory = ctx.device().allocateMemory({.allocationSize = req.size, .memoryTypeIndex = type});
+    buf.hostCached = bool(ctx.physicalDevice().getMemoryProperties().memoryTypes[type].propertyFlags &
+                          vk::MemoryPropertyFlagBits::eHostCached);
     buf.buffer.bindMemory(*buf.memory, 0);
     buf.mapped = buf.memory.mapMemory(0, buf.size);
     return buf;

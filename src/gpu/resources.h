@@ -14,6 +14,7 @@ struct Buffer {
     vk::raii::DeviceMemory memory = nullptr;
     vk::DeviceSize size = 0;
     void* mapped = nullptr;  // host-visible buffers stay mapped for their lifetime
+    bool hostCached = false;  // reads of `mapped` are fast (not write-combined memory)
 };
 
 // A host-visible, coherent buffer (staging, uniforms, vertices: on CPU drivers it is all one).

@@ -45,12 +45,17 @@ vk::raii::Sampler createSampler(const gpu::Context& ctx, const Sampler& s) {
 
 // Scratch memory for texture uploads, reused from one texture to the next: on a CPU driver every
 // fresh allocation's pages are faulted in again, which costs more than building the mips. The mips
-// are built in ordinary memory, not in the staging buffer, which a GPU may map write-combined.
+// are built in the staging buffer itself where its memory is cached for reads (a CPU driver; the
+// whole chain is then written once), else in ordinary memory and copied: a GPU's host-visible
+// memory may be write-combined, and building mips reads the level above.
 class UploadScratchPool {
   public:
     struct Scratch {
-        std::vector<uint8_t> chain;
+        std::vector<uint8_t> chain;  // empty when the staging buffer is read-cached
         gpu::Buffer staging;
+        std::span<uint8_t> buildArea(size_t bytes) {
+            return chain.empty() ? std::span(static_cast<uint8_t*>(staging.mapped), bytes) : std::span(chain).first(bytes);
+        }
     };
     explicit UploadScratchPool(gpu::Context& ctx) : ctx_(ctx) {}
     Scratch acquire(size_t bytes) {
@@ -61,7 +66,7 @@ class UploadScratchPool {
             free_.pop_back();
         }
         if (s.staging.size < bytes) s.staging = gpu::createHostBuffer(ctx_, bytes, vk::BufferUsageFlagBits::eTransferSrc);
-        s.chain.resize(bytes);
+        if (!s.staging.hostCached) s.chain.resize(bytes);
         return s;
     }
     void release(Scratch s) {
@@ -80,10 +85,11 @@ class UploadScratchPool {
 // the normals' spread.
 std::vector<vk::DeviceSize> stageTexture(const ImageData& data, TexelEncoding encoding, UploadScratchPool::Scratch& s) {
     const std::vector<size_t> offsets = rgba8MipOffsets(data.width, data.height);
-    std::copy(data.rgba.begin(), data.rgba.end(), s.chain.begin());
-    if (encoding == TexelEncoding::UnitVector) renormalizeNormalTexels(std::span(s.chain).first(data.rgba.size()));
-    buildRgba8Mips(s.chain, data.width, data.height, encoding == TexelEncoding::Srgb);
-    std::memcpy(s.staging.mapped, s.chain.data(), offsets.back());
+    const std::span<uint8_t> chain = s.buildArea(offsets.back());
+    std::copy(data.rgba.begin(), data.rgba.end(), chain.begin());
+    if (encoding == TexelEncoding::UnitVector) renormalizeNormalTexels(chain.first(data.rgba.size()));
+    buildRgba8Mips(chain, data.width, data.height, encoding == TexelEncoding::Srgb);
+    if (!s.chain.empty()) std::memcpy(s.staging.mapped, chain.data(), offsets.back());
     return {offsets.begin(), offsets.end()};
 }
 
