@@ -8,11 +8,13 @@
 
 #include "assets/gltf_animation.h"
 #include "assets/gltf_context.h"
+#include "assets/gltf_file_access.h"
 #include "assets/gltf_image.h"
 #include "assets/gltf_material.h"
 #include "assets/gltf_mesh.h"
 #include "assets/gltf_requirements.h"
 #include "assets/gltf_scene.h"
+#include "core/input_file.h"
 #include "core/json_text.h"
 
 namespace pbr {
@@ -33,9 +35,6 @@ bool isBinaryGltf(const std::filesystem::path& path) {
     char magic[4] = {};
     return in.read(magic, 4) && std::string_view(magic, 4) == "glTF";
 }
-
-// tinygltf's default expands paths with wordexp(3); take them literally instead.
-std::string literalPath(const std::string& path, void*) { return path; }
 
 std::string trimmed(std::string s) {
     while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
@@ -71,6 +70,16 @@ void checkExtensions(const tinygltf::Model& doc, const std::string& file, std::v
                            joined(ignored));
 }
 
+// glTF 1.0 (and any future 3.x) files differ in structure; reading them as 2.0 gives nonsense.
+void checkAssetVersion(const tinygltf::Model& doc, const std::string& file) {
+    const std::string& v = doc.asset.version;
+    if (v.size() < 3 || v.compare(0, 2, "2.") != 0)
+        throw InputError(file, "asset.version is '" + v + "'; pbrender reads glTF 2.x files");
+    const std::string& min = doc.asset.minVersion;
+    if (!min.empty() && min != "2.0")
+        throw InputError(file, "asset.minVersion is '" + min + "'; pbrender reads glTF 2.0");
+}
+
 // Features pbrender draws without: said once each so nobody wonders why. (Animations play when
 // the scene's animation block asks for them; otherwise the file's rest pose is drawn.)
 void warnIgnoredFeatures(const tinygltf::Model& doc, const std::string& file, std::vector<std::string>& warnings) {
@@ -96,19 +105,28 @@ void warnIgnoredFeatures(const tinygltf::Model& doc, const std::string& file, st
 
 }  // namespace
 
-Model loadGltf(const std::filesystem::path& path) {
+Model loadGltf(const std::filesystem::path& path, const GltfLoadOptions& options) {
     const std::string file = path.string();
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(path, ec)) throw InputError(file, "no such file");
+    const std::string reason = notRegularFileReason(path);
+    if (reason == "not found") throw InputError(file, "no such file");
+    if (!reason.empty()) throw InputError(file, reason + "; expected a glTF model (.gltf or .glb)");
 
+    std::error_code ec;
+    gltf::FileAccess access{std::filesystem::weakly_canonical(std::filesystem::absolute(path), ec)
+                                .parent_path(),
+                            options.allowExternalPaths, {}, {}};
+    gltf::checkUris(file, gltf::documentJsonText(path), access);
     tinygltf::TinyGLTF loader;
     loader.SetImageLoader(&gltf::keepEncodedImage, nullptr);
-    loader.SetFsCallbacks({&tinygltf::FileExists, &literalPath, &tinygltf::ReadWholeFile,
-                           &tinygltf::WriteWholeFile, nullptr});
+    // Our callbacks: the file-access policy, regular files only, paths taken literally (tinygltf's
+    // default expands them with wordexp(3)).
+    loader.SetFsCallbacks(gltf::fileCallbacks(access));
     tinygltf::Model doc;
     std::string err, warn;
     const bool ok = isBinaryGltf(path) ? loader.LoadBinaryFromFile(&doc, &err, &warn, file)
                                        : loader.LoadASCIIFromFile(&doc, &err, &warn, file);
+    // A refused read: tinygltf only warns about images it could not read, so check either way.
+    if (!access.violation.empty()) throw InputError(file, access.violation);
     if (!ok) {
         // tinygltf rejects some extensions' data (Draco primitives have indices without a
         // bufferView) before we see extensionsRequired; name the extension, not the symptom.
@@ -118,12 +136,14 @@ Model loadGltf(const std::filesystem::path& path) {
 
     Model model;
     model.source = path;
+    model.files = access.filesRead;
     size_t start = 0;
     for (std::string w = trimmed(warn); start < w.size();) {
         const size_t end = std::min(w.find('\n', start), w.size());
         if (end > start) model.warnings.push_back(file + ": " + w.substr(start, end - start));
         start = end + 1;
     }
+    checkAssetVersion(doc, file);
     checkExtensions(doc, file, model.warnings);
     warnIgnoredFeatures(doc, file, model.warnings);
 

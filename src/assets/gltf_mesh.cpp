@@ -80,6 +80,16 @@ std::optional<Primitive> convertPrimitive(const Context& ctx, const tinygltf::Pr
     prim.vertices.resize(vertexCount);
     std::vector<Vertex>& verts = prim.vertices;
     forEachElement(pos, [&](size_t i, const float* v) { verts[i].position = {v[0], v[1], v[2]}; });
+    // NaN or infinite geometry would render as nothing (or everything) without a word.
+    auto requireFinite = [&](int accessor, const char* name, auto value) {
+        for (size_t i = 0; i < vertexCount; ++i) {
+            const glm::vec3 v = value(verts[i]);
+            if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z))
+                fail(ctx, where, "accessor " + std::to_string(accessor) + " (" + name + "): element " +
+                                     std::to_string(i) + " is not finite (NaN or infinity)");
+        }
+    };
+    requireFinite(attr("POSITION"), "POSITION", [](const Vertex& vx) { return vx.position; });
 
     // Reads an optional attribute with `apply(vertex, values, components)`; false when absent.
     auto readAttribute = [&](const char* name, unsigned allowed, auto apply) {
@@ -95,6 +105,7 @@ std::optional<Primitive> convertPrimitive(const Context& ctx, const tinygltf::Pr
     const bool hasNormals = readAttribute("NORMAL", kVec3, [](Vertex& vx, const float* v, int) {
         vx.normal = {v[0], v[1], v[2]};
     });
+    if (hasNormals) requireFinite(attr("NORMAL"), "NORMAL", [](const Vertex& vx) { return vx.normal; });
     const bool hasTangents = readAttribute("TANGENT", kVec4, [](Vertex& vx, const float* v, int) {
         vx.tangent = {v[0], v[1], v[2], v[3] < 0.0f ? -1.0f : 1.0f};
     });

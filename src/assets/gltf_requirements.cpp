@@ -5,27 +5,29 @@
 #include <fstream>
 #include <iterator>
 
+#include "core/input_file.h"
+
 #include <nlohmann/json.hpp>
 
 namespace pbr::gltf {
-namespace {
-
-// The JSON text of a .gltf, or of the first (JSON) chunk of a GLB; empty when there is none.
-std::string documentText(const std::filesystem::path& path) {
+std::string documentJsonText(const std::filesystem::path& path) {
     std::ifstream in(path, std::ios::binary);
-    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (bytes.size() < 20 || bytes.compare(0, 4, "glTF") != 0) return bytes;
+    char header[20] = {};
+    if (!in.read(header, 20) || std::memcmp(header, "glTF", 4) != 0)
+        return readInputFile(path, kMaxModelFileBytes, "a glTF model");
     // GLB: 12-byte header, then chunk 0 = {uint32 length, uint32 type "JSON", data}.
     uint32_t length = 0;
-    std::memcpy(&length, bytes.data() + 12, 4);
-    if (bytes.compare(16, 4, "JSON") != 0 || length > bytes.size() - 20) return {};
-    return bytes.substr(20, length);
+    std::memcpy(&length, header + 12, 4);
+    std::error_code ec;
+    const std::uintmax_t size = std::filesystem::file_size(path, ec);
+    if (std::memcmp(header + 16, "JSON", 4) != 0 || ec || length > size - 20) return {};
+    std::string text(length, '\0');
+    if (!in.read(text.data(), length)) return {};
+    return text;
 }
 
-}  // namespace
-
 std::vector<std::string> declaredRequiredExtensions(const std::filesystem::path& path) {
-    const nlohmann::json doc = nlohmann::json::parse(documentText(path), nullptr, false);
+    const nlohmann::json doc = nlohmann::json::parse(documentJsonText(path), nullptr, false);
     std::vector<std::string> names;
     if (!doc.is_object() || !doc.contains("extensionsRequired")) return names;
     const nlohmann::json& list = doc["extensionsRequired"];

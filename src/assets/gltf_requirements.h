@@ -12,4 +12,9 @@ namespace pbr::gltf {
 // unreadable or not glTF JSON: the caller reports the parse error itself.
 std::vector<std::string> declaredRequiredExtensions(const std::filesystem::path& path);
 
+// The JSON text of a .gltf, or of the first (JSON) chunk of a GLB (only that chunk is read);
+// empty when there is none. Throws InputError for a file that is not a regular file or is over
+// kMaxModelFileBytes.
+std::string documentJsonText(const std::filesystem::path& path);
+
 }  // namespace pbr::gltf

@@ -69,6 +69,10 @@ Node readNode(const Context& ctx, size_t index) {
         if (!v.empty() && v.size() != want)
             fail(ctx, where, std::string(what) + " must have " + std::to_string(want) + " numbers, has " +
                                  std::to_string(v.size()));
+        for (size_t i = 0; i < v.size(); ++i)  // 1e39 is valid JSON, but infinite as a float
+            if (!std::isfinite(float(v[i])))
+                fail(ctx, where, std::string(what) + "[" + std::to_string(i) + "] = " + std::to_string(v[i]) +
+                                     " is not a finite 32-bit float");
         return !v.empty();
     };
     Node node;

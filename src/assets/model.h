@@ -166,6 +166,7 @@ struct Camera {
 
 struct Model {
     std::filesystem::path source;  // file it came from, or "builtin:<name>"
+    std::vector<std::filesystem::path> files;  // every file read: the glTF, its buffers and images
     std::vector<Mesh> meshes;
     std::vector<MeshInstance> instances;
     std::vector<Material> materials;

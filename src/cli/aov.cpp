@@ -1,5 +1,6 @@
 #include "cli/aov.h"
 
+#include <algorithm>
 #include <limits>
 #include <sstream>
 
@@ -20,6 +21,9 @@ std::vector<DebugView> parseAovList(const std::string& list) {
                 if (n != "final") allowed += (allowed.empty() ? "" : ", ") + n;
             throw InputError("--aov " + list, "unknown AOV '" + name + "'; allowed: " + allowed);
         }
+        // Twice the same view would write two sets of identically named EXR channels.
+        if (std::find(views.begin(), views.end(), *view) != views.end())
+            throw InputError("--aov " + list, "AOV '" + name + "' is listed twice");
         views.push_back(*view);
     }
     return views;

@@ -4,6 +4,7 @@
 #include "cli/outputs.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "scene/scene_diagnostics.h"
 
 namespace pbr::cli {
 
@@ -48,6 +49,27 @@ void checkSceneOutputsEarly(const RenderArgs& a, const Scene& scene, size_t scen
     for (const fs::path& p : patterns) anim::checkPattern(p);
     checkOutputs(framePaths(patterns, 0, sceneStem(scene)));
     if (!a.video.empty()) checkWritable(anim::expandPattern(a.video, 0, sceneStem(scene)));
+}
+
+std::vector<RunFile> sceneOutputFiles(const RenderArgs& a, const Scene& scene, size_t sceneCount,
+                                      int frame) {
+    const std::string role =
+        a.outputs.empty() ? displayName(scene.sourceFile) + ":/output" : std::string("-o");
+    std::vector<RunFile> files;
+    for (const fs::path& p : framePaths(outputsFor(a, scene, sceneCount), frame, sceneStem(scene)))
+        files.push_back({p, role});
+    if (!a.video.empty()) files.push_back({anim::expandPattern(a.video, 0, sceneStem(scene)), "--video"});
+    return files;
+}
+
+void refuseOverwritingSceneInputs(const RenderArgs& a, const LoadedScene& loaded,
+                                  const std::vector<int>& frames, size_t sceneCount) {
+    std::vector<RunFile> inputs = sceneInputs(loaded.scene);
+    for (size_t i = 0; i < loaded.models.size(); ++i) {
+        const std::vector<RunFile> files = modelInputs(loaded.models[i].model, i);
+        inputs.insert(inputs.end(), files.begin(), files.end());
+    }
+    for (int f : frames) refuseOverwritingInputs(sceneOutputFiles(a, loaded.scene, sceneCount, f), inputs);
 }
 
 void prepareSceneOutputs(const std::vector<fs::path>& patterns, const std::vector<int>& frames,

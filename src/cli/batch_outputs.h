@@ -7,6 +7,8 @@
 #include <vector>
 
 #include "cli/render_options.h"
+#include "cli/run_files.h"
+#include "scene/loaded_scene.h"
 
 namespace pbr::cli {
 
@@ -32,6 +34,15 @@ void checkSceneOutputsEarly(const RenderArgs& args, const Scene& scene, size_t s
 // Once the frames are known: every output needs a frame pattern when there are several frames;
 // the first frame's outputs are checked and their folders created (a pattern's folder holds every
 // frame: the frame number may only appear in the file name). Throws InputError.
+// What one scene's run writes at `frame`: its outputs (role "-o" or "SCENE:/output") and video.
+std::vector<RunFile> sceneOutputFiles(const RenderArgs& args, const Scene& scene, size_t sceneCount,
+                                      int frame);
+
+// Once a scene's models are loaded: no frame's output may be one of the files the scene read
+// (scene file, models with their buffers and images, textures, environment). Throws InputError.
+void refuseOverwritingSceneInputs(const RenderArgs& args, const LoadedScene& loaded,
+                                  const std::vector<int>& frames, size_t sceneCount);
+
 void prepareSceneOutputs(const std::vector<std::filesystem::path>& patterns,
                          const std::vector<int>& frames, const std::string& stem);
 

@@ -118,6 +118,7 @@ void BatchRunner::runScene(const Scene& scene, double parseMs, size_t sceneCount
     const anim::FrameEvaluator evaluator(loaded);
     const std::vector<int> frames =
         anim::selectFrames(plan_.range, evaluator.frameCount(), plan_.shard);
+    refuseOverwritingSceneInputs(a_, loaded, frames, sceneCount);
     prepareSceneOutputs(patterns, frames, stem);
     const fs::path video = a_.video.empty() ? fs::path() : anim::expandPattern(a_.video, 0, stem);
 
@@ -323,6 +324,17 @@ int runBatch(const RenderArgs& a) {
         for (const fs::path& o : outputsFor(a, scene, scenes.size())) allOutputs.push_back(o);
     }
     if (!a.statsFile.empty()) checkWritable(a.statsFile);
+    // No output may be an input of the run or another output (the first frame of each scene here;
+    // every frame against the models' files once they are loaded).
+    std::vector<RunFile> inputs, writes;
+    for (const auto& [scene, ms] : scenes) {
+        const std::vector<RunFile> in = sceneInputs(scene), out = sceneOutputFiles(a, scene, scenes.size(), 0);
+        inputs.insert(inputs.end(), in.begin(), in.end());
+        writes.insert(writes.end(), out.begin(), out.end());
+    }
+    if (!a.statsFile.empty()) writes.push_back({a.statsFile, "--stats"});
+    refuseDuplicateOutputs(writes);
+    refuseOverwritingInputs(writes, inputs);
     warnUnusedDisplaySettings(allOutputs, a.sets, shortcutOverrides(a));
     BatchRunner runner(a, std::move(plan));
     for (const auto& [scene, ms] : scenes) runner.runScene(scene, ms, scenes.size());

@@ -4,7 +4,9 @@
 #include <memory>
 
 #include "cli/command.h"
+#include "cli/run_files.h"
 #include "compare/compare_run.h"
+#include "core/input_file.h"
 
 namespace pbr::cli {
 namespace {
@@ -14,6 +16,24 @@ namespace {
 template <class T>
 void takeIfGiven(const CLI::Option* opt, const T& value, std::optional<T>& dst) {
     if (opt->count() > 0) dst = value;
+}
+
+// Before anything is read: the tolerance file is a regular file of bounded size (a FIFO or
+// /dev/zero would block or never end), and no output (diff images, reports) is one of the inputs
+// or another output.
+void checkCompareFiles(const compare::CompareArgs& a) {
+    if (a.toleranceFile) readInputFile(*a.toleranceFile, kMaxToleranceFileBytes, "a tolerance file");
+    std::vector<RunFile> inputs = {{a.reference, "the reference"}, {a.candidate, "the candidate"}};
+    if (a.mask) inputs.push_back({*a.mask, "--mask"});
+    if (a.toleranceFile) inputs.push_back({*a.toleranceFile, "--tolerance"});
+    std::vector<RunFile> outputs;
+    const std::pair<const std::optional<std::filesystem::path>*, const char*> flags[] = {
+        {&a.diffPng, "--diff"}, {&a.diffAbsPng, "--diff-abs"}, {&a.reportHtml, "--report"},
+        {&a.junitXml, "--junit"}};
+    for (const auto& [path, flag] : flags)
+        if (*path) outputs.push_back({**path, flag});
+    refuseDuplicateOutputs(outputs);
+    refuseOverwritingInputs(outputs, inputs);
 }
 
 }  // namespace
@@ -144,6 +164,7 @@ Command registerCompareCommand(CLI::App& parent) {
         path(diffAbs, v->diffAbs, args.diffAbsPng);
         path(report, v->report, args.reportHtml);
         path(junit, v->junit, args.junitXml);
+        checkCompareFiles(args);
         return compare::runCompare(args, std::cout, std::cerr);
     };
     return {app, run};

@@ -23,6 +23,9 @@ Command registerRenderCommand(CLI::App& parent) {
                     "{scene} = the scene file's name; missing folders are created");
     sub->add_option("--set", args->sets, "Override a scene value, repeatable: PATH=VALUE, e.g. camera.fov=30");
     sub->add_option("--search-path", args->searchPaths, "Extra folder to resolve relative scene paths in, repeatable");
+    sub->add_flag("--allow-external-paths", args->allowExternalPaths,
+                  "Let glTF buffer and image URIs leave the model's folder tree (../, absolute paths, file://); "
+                  "refused by default so a hostile model cannot read other files (docs/gltf-support.md)");
     sub->add_option("--width", args->width, "Image width in pixels (render.width)");
     sub->add_option("--height", args->height, "Image height in pixels (render.height)");
     sub->add_option("--quality", args->quality,

@@ -39,6 +39,7 @@ SceneLoadOptions sceneOptions(const RenderArgs& a) {
     options.sets = a.sets;
     options.flags = shortcutOverrides(a);
     for (const auto& p : a.searchPaths) options.searchPaths.emplace_back(p);
+    options.allowExternalPaths = a.allowExternalPaths;
     return options;
 }
 

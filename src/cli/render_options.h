@@ -15,6 +15,7 @@ struct RenderArgs {
     std::vector<std::string> outputs;
     std::vector<std::string> sets;
     std::vector<std::string> searchPaths;
+    bool allowExternalPaths = false;  // glTF URIs may leave the model's folder (docs/gltf-support.md)
     std::string device;
     bool validate = false;
     bool fullFloat = false;

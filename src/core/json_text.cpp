@@ -1,5 +1,7 @@
 #include "core/json_text.h"
 
+#include <optional>
+#include <unordered_set>
 #include <vector>
 
 #include "core/error.h"
@@ -25,10 +27,16 @@ class Locator {
     bool start_array(std::size_t) { return push(true); }
     bool end_array() { return pop(); }
     bool key(json::string_t& k) {
-        frames_.back().key = k;
-        frames_.back().hasKey = true;
+        Frame& f = frames_.back();
+        f.key = k;
+        f.hasKey = true;
+        if (findDuplicates_ && !f.seen.insert(k).second) {
+            duplicate = currentPointer();
+            return false;  // stops the pass
+        }
         return true;
     }
+    explicit Locator(bool findDuplicates = false) : findDuplicates_(findDuplicates) {}
     bool parse_error(std::size_t position, const std::string& lastToken, const json::exception&) {
         tokenStart = position >= lastToken.size() ? position - lastToken.size() : 0;
         pointer = currentPointer();
@@ -37,6 +45,7 @@ class Locator {
 
     std::size_t tokenStart = 0;  // 0-based offset of the token that failed
     std::string pointer;         // of the value being read when it failed ("" = the root)
+    std::optional<std::string> duplicate;  // pointer of the first key given twice in an object
 
   private:
     struct Frame {
@@ -44,13 +53,14 @@ class Locator {
         std::size_t next = 0;  // index of the array element being read
         std::string key;       // key of the object member being read
         bool hasKey = false;   // false until the object's first key is read
+        std::unordered_set<std::string> seen;  // keys of the object so far (duplicate search)
     };
     bool value() {
         if (!frames_.empty() && frames_.back().array) ++frames_.back().next;
         return true;
     }
     bool push(bool array) {
-        frames_.push_back({array, 0, {}, false});
+        frames_.push_back({array, 0, {}, false, {}});
         return true;
     }
     bool pop() {
@@ -71,6 +81,7 @@ class Locator {
         return p;
     }
     std::vector<Frame> frames_;
+    bool findDuplicates_ = false;
 };
 
 struct TextPosition {
@@ -116,7 +127,18 @@ std::string withoutJsonExceptionPrefix(std::string_view message) {
 
 json parseJsonText(std::string_view text, const std::string& source, JsonTextOptions options) {
     try {
-        return json::parse(text, nullptr, true, options.allowComments);
+        json doc = json::parse(text, nullptr, true, options.allowComments);
+        if (options.rejectDuplicateKeys && doc.is_structured()) {
+            Locator finder(true);
+            json::sax_parse(text, &finder, json::input_format_t::json, true, options.allowComments);
+            if (finder.duplicate) {
+                const std::size_t slash = finder.duplicate->rfind('/');
+                throw JsonTextError(source + ":" + *finder.duplicate,
+                                    "duplicate key '" + finder.duplicate->substr(slash + 1) +
+                                        "': an object may name each key once");
+            }
+        }
+        return doc;
     } catch (const json::parse_error& e) {
         // e.byte is 1-based: the position of the character that could not be read.
         const Locator where = locate(text, options);

@@ -25,12 +25,15 @@ class JsonTextError : public InputError {
 
 struct JsonTextOptions {
     bool allowComments = false;  // `//` and `/* */`, as scene files allow
+    // An object naming a key twice is an error (nlohmann keeps the last one silently, so a
+    // typo-free but duplicated "width" would be ignored without a word).
+    bool rejectDuplicateKeys = true;
 };
 
 // Parses `text`; `source` names it in messages (a file name, or "--set 2 'a=b'"). Throws
 // JsonTextError: "SOURCE:LINE:COL: <what is wrong>" for a syntax error, and
 // "SOURCE:/json/pointer: number 1e999 does not fit a double (line L, column C)" for a number
-// that overflows.
+// that overflows, and "SOURCE:/a/key: duplicate key 'key' in one object" unless allowed.
 nlohmann::json parseJsonText(std::string_view text, const std::string& source,
                              JsonTextOptions options = {});
 

@@ -230,6 +230,9 @@ struct Scene {
     RenderSettings render;
     AnimationDesc animation;
     std::vector<std::filesystem::path> outputs;  // default outputs; command-line -o wins
+    // glTF buffer/image URIs may leave their model's folder; only from the command line, never
+    // from the scene file (a hostile scene must not lift the policy for its own models).
+    bool allowExternalPaths = false;
 };
 
 // The built-in default scene: the roughness × metallic sphere grid, studio environment, one

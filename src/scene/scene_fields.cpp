@@ -86,7 +86,13 @@ std::optional<std::string> readString(Diagnostics& d, const json& v, const std::
         d.error(ptr, "expected a string" + got(v));
         return std::nullopt;
     }
-    return v.get<std::string>();
+    std::string text = v.get<std::string>();
+    // A NUL would cut a path short where the OS reads it: "victim.txt\u0000.png" names victim.txt.
+    if (text.find('\0') != std::string::npos) {
+        d.error(ptr, "the string contains a NUL character (\\u0000), which no path or name may hold");
+        return std::nullopt;
+    }
+    return text;
 }
 
 std::optional<std::vector<float>> readNumbers(Diagnostics& d, const json& v, const std::string& ptr,

@@ -26,6 +26,7 @@ struct SceneLoadOptions {
     std::vector<std::filesystem::path> searchPaths;  // --search-path entries, in order
     std::vector<std::string> sets;    // --set PATH=VALUE overrides, applied in order ("--set N")
     std::vector<FlagOverride> flags;  // applied after `sets`, in order
+    bool allowExternalPaths = false;  // glTF URIs may leave the model's folder (--allow-external-paths)
 };
 
 // Where an override came from, as messages name it: "--set 2 'camera.fov=abc'" (N counts from 1

@@ -1,7 +1,5 @@
 // The top level of a scene document, camera and render settings, and reading the file itself.
-#include <fstream>
-#include <sstream>
-
+#include "core/input_file.h"
 #include "core/json_text.h"
 #include "image/image_io.h"
 #include "scene/scene_parse_parts.h"
@@ -172,6 +170,7 @@ Scene parseSceneDocument(const json& doc, const fs::path& sourceFile,
     ctx.sceneDir = ctx.roots.front().dir;
     Scene scene;
     if (!sourceFile.empty()) scene.sourceFile = absoluteNormal(sourceFile);
+    scene.allowExternalPaths = options.allowExternalPaths;
     ObjectReader r(ctx.diag, doc, "", kTopKeys);
     if (!r.ok) ctx.diag.throwIfAny();
 
@@ -216,13 +215,14 @@ Scene parseSceneDocument(const json& doc, const fs::path& sourceFile,
 
 Scene loadSceneFile(const fs::path& file, const SceneLoadOptions& options) {
     const std::string name = file.string();
-    std::ifstream in(file, std::ios::binary);
-    std::error_code ec;
-    if (!in || fs::is_directory(file, ec))
-        throw SceneError({{name, "cannot read scene file (not found or not a readable file)", true}});
-    std::ostringstream buffer;
-    buffer << in.rdbuf();
-    const std::string text = buffer.str();
+    // Only a regular file of at most kMaxSceneFileBytes is opened: a FIFO or /dev/zero given as
+    // the scene would block or grow memory without end.
+    std::string text;
+    try {
+        text = readInputFile(file, kMaxSceneFileBytes, "a scene file");
+    } catch (const InputFileError& e) {
+        throw SceneError({{name, e.problem(), notRegularFileReason(file) == "not found"}});
+    }
 
     json doc;
     try {

@@ -180,8 +180,16 @@ Transform parseTransform(ParseContext& ctx, const json& v, const std::string& pt
     if (const json* m = r.get("matrix")) {
         if (r.get("translation") || r.get("rotation") || r.get("scale"))
             d.error(r.at("matrix"), "'matrix' replaces translation/rotation/scale; give one or the other");
-        if (auto xs = readNumbers(d, *m, r.at("matrix"), 16, 16, kAny))
-            t.matrix = glm::make_mat4(xs->data());  // both column-major
+        if (auto xs = readNumbers(d, *m, r.at("matrix"), 16, 16, kAny)) {
+            const glm::mat4 matrix = glm::make_mat4(xs->data());  // both column-major
+            // A singular matrix (all zeros, a zero column) flattens the model to nothing and
+            // breaks its normals; scale 0 is refused the same way.
+            const float det = glm::determinant(glm::mat3(matrix));
+            if (!std::isfinite(det) || std::abs(det) < 1e-12f)
+                d.error(r.at("matrix"), "matrix is singular (determinant of its 3x3 part is " +
+                                            std::to_string(det) + "): it would flatten the model");
+            else t.matrix = matrix;
+        }
         return t;
     }
     r.vec3("translation", t.translation);

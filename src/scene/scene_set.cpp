@@ -40,6 +40,9 @@ std::vector<Segment> parsePath(std::string_view path) {
                 for (char c : inner)
                     if (!std::isdigit(static_cast<unsigned char>(c)))
                         throw "'[" + std::string(inner) + "]' is not an index (use [N], [+] or [\"key\"])";
+                // Arrays in a scene are far shorter; more digits would overflow std::stoul.
+                if (inner.size() > 9)
+                    throw "index [" + std::string(inner) + "] is too large (at most 999999999)";
                 s.kind = Segment::Index;
                 s.index = std::stoul(std::string(inner));
             }
