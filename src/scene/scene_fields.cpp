@@ -164,7 +164,8 @@ std::optional<std::filesystem::path> readPath(Diagnostics& d, const std::vector<
         return std::nullopt;
     }
     const ResolvedPath r = resolvePath(roots, *text, kind);
-    if (!r.path) d.missingFile(ptr, notFoundMessage(*text, kind, r));
+    if (!r.path && !r.wrongKind.empty()) d.error(ptr, notFoundMessage(*text, kind, r));
+    else if (!r.path) d.missingFile(ptr, notFoundMessage(*text, kind, r));
     return r.path;
 }
 

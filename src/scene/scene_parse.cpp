@@ -221,7 +221,8 @@ Scene loadSceneFile(const fs::path& file, const SceneLoadOptions& options) {
     try {
         text = readInputFile(file, kMaxSceneFileBytes, "a scene file");
     } catch (const InputFileError& e) {
-        throw SceneError({{name, e.problem(), notRegularFileReason(file) == "not found"}});
+        const bool missing = notRegularFileReason(file) == "not found";
+        throw SceneError({{name, "cannot read scene file: " + e.problem(), missing}});
     }
 
     json doc;

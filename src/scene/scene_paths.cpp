@@ -5,6 +5,7 @@
 #include <cctype>
 #include <cstdlib>
 
+#include "core/input_file.h"
 #include "scene/scene_diagnostics.h"
 
 namespace fs = std::filesystem;
@@ -32,9 +33,14 @@ std::vector<fs::path> splitColonList(const char* value) {
     return out;
 }
 
-bool exists(const fs::path& p, PathKind kind) {
+// Whether `p` is of `kind`; otherwise, when something else is there, says what in `wrongKind`.
+bool exists(const fs::path& p, PathKind kind, std::string& wrongKind) {
     std::error_code ec;
-    return kind == PathKind::File ? fs::is_regular_file(p, ec) : fs::is_directory(p, ec);
+    const std::string reason = notRegularFileReason(p);
+    const bool found = kind == PathKind::File ? reason.empty() : fs::is_directory(p, ec);
+    if (!found && wrongKind.empty() && reason != "not found")
+        wrongKind = p.string() + " " + (kind == PathKind::File ? reason : "is not a directory");
+    return found;
 }
 
 }  // namespace
@@ -77,13 +83,13 @@ ResolvedPath resolvePath(const std::vector<SearchRoot>& roots, const std::string
     const fs::path p(given);
     if (p.is_absolute()) {
         r.lookedIn.push_back(p.lexically_normal().string());
-        if (exists(p, kind)) r.path = p.lexically_normal();
+        if (exists(p, kind, r.wrongKind)) r.path = p.lexically_normal();
         return r;
     }
     for (const SearchRoot& root : roots) {
         const fs::path candidate = (root.dir / p).lexically_normal();
         r.lookedIn.push_back(candidate.string() + " (" + root.label + ")");
-        if (exists(candidate, kind)) {
+        if (exists(candidate, kind, r.wrongKind)) {
             r.path = candidate;
             return r;
         }
@@ -92,6 +98,9 @@ ResolvedPath resolvePath(const std::vector<SearchRoot>& roots, const std::string
 }
 
 std::string notFoundMessage(const std::string& given, PathKind kind, const ResolvedPath& r) {
+    if (!r.wrongKind.empty())
+        return r.wrongKind + "; expected " + (kind == PathKind::File ? "a file" : "a folder") +
+               " for '" + given + "'";
     std::string msg = std::string(kind == PathKind::File ? "file" : "folder") + " '" + given +
                       "' not found; looked in: ";
     for (size_t i = 0; i < r.lookedIn.size(); ++i) msg += (i ? ", " : "") + r.lookedIn[i];

@@ -32,6 +32,8 @@ enum class PathKind { File, Directory };
 struct ResolvedPath {
     std::optional<std::filesystem::path> path;  // absolute, normalised; nullopt if not found
     std::vector<std::string> lookedIn;          // "CANDIDATE (LABEL)" for each place tried
+    // The first candidate that exists but is of the wrong kind: "/x/a is a directory".
+    std::string wrongKind;
 };
 
 ResolvedPath resolvePath(const std::vector<SearchRoot>& roots, const std::string& given,
