@@ -2,6 +2,7 @@
 
 #include <cctype>
 #include <fstream>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
@@ -43,6 +44,15 @@ std::string uriProblem(const std::string& uri, const FileAccess& access) {
     if (!inside((access.root / decoded).lexically_normal(), access.root))
         return "leads out of the model's folder " + access.root.string() + allow;
     return "";
+}
+
+// Bytes a base64 data URI decodes to; nullopt when it is not base64.
+std::optional<size_t> base64Bytes(const std::string& uri) {
+    const size_t comma = uri.find(',');
+    if (comma == std::string::npos || uri.rfind(";base64", comma) == std::string::npos) return std::nullopt;
+    size_t chars = uri.size() - comma - 1, padding = 0;
+    for (size_t i = uri.size(); i > comma + 1 && uri[i - 1] == '=' && padding < 2; --i) ++padding;
+    return chars / 4 * 3 - padding;
 }
 
 bool fileExists(const std::string& path, void*) {
@@ -102,7 +112,17 @@ void checkUris(const std::string& file, const std::string& documentJson, const F
             const nlohmann::json& item = (*list)[i];
             if (!item.is_object() || !item.contains("uri") || !item["uri"].is_string()) continue;
             const std::string uri = item["uri"].get<std::string>();
-            if (uri.rfind("data:", 0) == 0) continue;  // decoded in memory, with bounds checks
+            if (uri.rfind("data:", 0) == 0) {  // decoded in memory; say early when it is short
+                const std::optional<size_t> bytes = base64Bytes(uri);
+                const auto declared = item.find("byteLength");
+                if (bytes && declared != item.end() && declared->is_number_unsigned() &&
+                    *bytes < declared->get<uint64_t>())
+                    throw InputError(file, std::string(kind) + "[" + std::to_string(i) +
+                                               "].uri: the data URI holds " + std::to_string(*bytes) +
+                                               " bytes, byteLength says " +
+                                               std::to_string(declared->get<uint64_t>()));
+                continue;
+            }
             const std::string problem = uriProblem(uri, access);
             if (!problem.empty())
                 throw InputError(file, std::string(kind) + "[" + std::to_string(i) + "].uri '" + uri +
