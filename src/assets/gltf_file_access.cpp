@@ -2,9 +2,8 @@
 
 #include <cctype>
 #include <fstream>
-#include <optional>
-
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "core/error.h"
 #include "core/input_file.h"
@@ -49,7 +48,8 @@ std::string uriProblem(const std::string& uri, const FileAccess& access) {
 // Bytes a base64 data URI decodes to; nullopt when it is not base64.
 std::optional<size_t> base64Bytes(const std::string& uri) {
     const size_t comma = uri.find(',');
-    if (comma == std::string::npos || uri.rfind(";base64", comma) == std::string::npos) return std::nullopt;
+    if (comma == std::string::npos || uri.rfind(";base64", comma) == std::string::npos)
+        return std::nullopt;
     size_t chars = uri.size() - comma - 1, padding = 0;
     for (size_t i = uri.size(); i > comma + 1 && uri[i - 1] == '=' && padding < 2; --i) ++padding;
     return chars / 4 * 3 - padding;
@@ -60,9 +60,12 @@ bool fileExists(const std::string& path, void*) {
     return fs::exists(path, ec);  // not fopen: opening a FIFO would block
 }
 
-std::string literalPath(const std::string& path, void*) { return path; }
+std::string literalPath(const std::string& path, void*) {
+    return path;
+}
 
-bool readFile(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* user) {
+bool readFile(std::vector<unsigned char>* out, std::string* err, const std::string& path,
+              void* user) {
     auto& access = *static_cast<FileAccess*>(user);
     std::error_code ec;
     const fs::path canonical = fs::weakly_canonical(fs::absolute(path, ec), ec);
@@ -78,7 +81,8 @@ bool readFile(std::vector<unsigned char>* out, std::string* err, const std::stri
     const std::string reason = notRegularFileReason(canonical);
     const std::uintmax_t size = reason.empty() ? fs::file_size(canonical, ec) : 0;
     if (!reason.empty() || ec || size > kMaxModelFileBytes) {
-        *err += path + (reason.empty() ? " is larger than the 2 GiB ceiling for model files" : " " + reason);
+        *err += path + (reason.empty() ? " is larger than the 2 GiB ceiling for model files"
+                                       : " " + reason);
         return false;
     }
     std::ifstream in(canonical, std::ios::binary);
@@ -118,15 +122,15 @@ void checkUris(const std::string& file, const std::string& documentJson, const F
                 if (bytes && declared != item.end() && declared->is_number_unsigned() &&
                     *bytes < declared->get<uint64_t>())
                     throw InputError(file, std::string(kind) + "[" + std::to_string(i) +
-                                               "].uri: the data URI holds " + std::to_string(*bytes) +
-                                               " bytes, byteLength says " +
+                                               "].uri: the data URI holds " +
+                                               std::to_string(*bytes) + " bytes, byteLength says " +
                                                std::to_string(declared->get<uint64_t>()));
                 continue;
             }
             const std::string problem = uriProblem(uri, access);
             if (!problem.empty())
-                throw InputError(file, std::string(kind) + "[" + std::to_string(i) + "].uri '" + uri +
-                                           "' " + problem);
+                throw InputError(file, std::string(kind) + "[" + std::to_string(i) + "].uri '" +
+                                           uri + "' " + problem);
         }
     }
 }

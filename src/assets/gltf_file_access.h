@@ -5,19 +5,19 @@
 // kMaxModelFileBytes. Every file read is recorded, so outputs can be kept from overwriting it.
 #pragma once
 
+#include <tiny_gltf.h>
+
 #include <filesystem>
 #include <string>
 #include <vector>
 
-#include <tiny_gltf.h>
-
 namespace pbr::gltf {
 
 struct FileAccess {
-    std::filesystem::path root;        // the model's folder, canonical
+    std::filesystem::path root;  // the model's folder, canonical
     bool allowExternal = false;
     std::vector<std::filesystem::path> filesRead;
-    std::string violation;             // the first refused read, for the error message
+    std::string violation;  // the first refused read, for the error message
 };
 
 // Filesystem callbacks for tinygltf that enforce `access` (and record into it).

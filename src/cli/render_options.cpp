@@ -1,6 +1,7 @@
 #include "cli/render_options.h"
 
 #include <charconv>
+#include <cmath>
 #include <nlohmann/json.hpp>
 
 #include "core/json_text.h"
@@ -20,6 +21,10 @@ std::vector<FlagOverride> shortcutOverrides(const RenderArgs& a) {
     if (a.samples)
         add("--samples", "samples", std::to_string(*a.samples), std::to_string(*a.samples));
     if (a.exposure) {
+        // 1e300 reaches us as a float infinity: say what it is rather than quoting "inf".
+        if (!std::isfinite(*a.exposure))
+            throw InputError("--exposure", "/render/exposure: not a finite number (NaN, infinity or "
+                                           "beyond a float's range); expected EV in [-64, 64]");
         char text[32];
         *std::to_chars(text, text + sizeof text - 1, *a.exposure).ptr = '\0';  // shortest: "1.5"
         add("--exposure", "exposure", text, text);

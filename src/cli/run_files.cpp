@@ -42,7 +42,8 @@ std::vector<RunFile> modelInputs(const Model& model, size_t index) {
     return inputs;
 }
 
-void refuseOverwritingInputs(const std::vector<RunFile>& outputs, const std::vector<RunFile>& inputs) {
+void refuseOverwritingInputs(const std::vector<RunFile>& outputs,
+                             const std::vector<RunFile>& inputs) {
     std::error_code ec;
     for (const RunFile& out : outputs) {
         if (!fs::exists(out.path, ec)) continue;  // inputs exist, so a new file is none of them

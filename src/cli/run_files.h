@@ -27,7 +27,8 @@ std::vector<RunFile> modelInputs(const Model& model, size_t index);
 // Throws InputError naming an output that is the same file as an input (by filesystem identity:
 // links included), e.g. "-o tex.png: is also scene.json:/models/0/materials/0/baseColorTexture
 // (/abs/tex.png), an input of this run; refusing to overwrite it".
-void refuseOverwritingInputs(const std::vector<RunFile>& outputs, const std::vector<RunFile>& inputs);
+void refuseOverwritingInputs(const std::vector<RunFile>& outputs,
+                             const std::vector<RunFile>& inputs);
 
 // Throws InputError when two outputs name the same file ("--stats a.png: is also -o a.png").
 void refuseDuplicateOutputs(const std::vector<RunFile>& outputs);

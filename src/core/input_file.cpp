@@ -11,16 +11,25 @@ namespace pbr {
 std::string notRegularFileReason(const fs::path& path) {
     std::error_code ec;
     const fs::file_status s = fs::status(path, ec);
-    if (ec && s.type() != fs::file_type::not_found) return "cannot be accessed (" + ec.message() + ")";
+    if (ec && s.type() != fs::file_type::not_found)
+        return "cannot be accessed (" + ec.message() + ")";
     switch (s.type()) {
-        case fs::file_type::regular: return "";
-        case fs::file_type::not_found: return "not found";
-        case fs::file_type::directory: return "is a directory";
-        case fs::file_type::fifo: return "is not a regular file (a FIFO)";
-        case fs::file_type::character: return "is not a regular file (a character device)";
-        case fs::file_type::block: return "is not a regular file (a block device)";
-        case fs::file_type::socket: return "is not a regular file (a socket)";
-        default: return "is not a regular file";
+        case fs::file_type::regular:
+            return "";
+        case fs::file_type::not_found:
+            return "not found";
+        case fs::file_type::directory:
+            return "is a directory";
+        case fs::file_type::fifo:
+            return "is not a regular file (a FIFO)";
+        case fs::file_type::character:
+            return "is not a regular file (a character device)";
+        case fs::file_type::block:
+            return "is not a regular file (a block device)";
+        case fs::file_type::socket:
+            return "is not a regular file (a socket)";
+        default:
+            return "is not a regular file";
     }
 }
 
@@ -33,9 +42,9 @@ std::string readInputFile(const fs::path& path, std::uintmax_t maxBytes, std::st
     requireRegularFile(path, what);
     std::error_code ec;
     const std::uintmax_t size = fs::file_size(path, ec);
-    const std::string limit = "; the ceiling for " + std::string(what) + " is " + formatBytes(maxBytes);
-    if (!ec && size > maxBytes)
-        throw InputFileError(path, "is " + formatBytes(size) + limit);
+    const std::string limit =
+        "; the ceiling for " + std::string(what) + " is " + formatBytes(maxBytes);
+    if (!ec && size > maxBytes) throw InputFileError(path, "is " + formatBytes(size) + limit);
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputFileError(path, "cannot be opened for reading");
     // Read at most one byte past the ceiling: the file may have grown since it was measured.

@@ -23,9 +23,9 @@ class InputFileError : public InputError {
 };
 
 // Ceilings on what is read into memory whole (docs/scene-format.md, "Limits").
-inline constexpr std::uintmax_t kMaxSceneFileBytes = 64ull << 20;       // scene JSON
-inline constexpr std::uintmax_t kMaxToleranceFileBytes = 1ull << 20;    // compare --tolerance
-inline constexpr std::uintmax_t kMaxModelFileBytes = 2ull << 30;        // .gltf, .glb, .bin, images
+inline constexpr std::uintmax_t kMaxSceneFileBytes = 64ull << 20;     // scene JSON
+inline constexpr std::uintmax_t kMaxToleranceFileBytes = 1ull << 20;  // compare --tolerance
+inline constexpr std::uintmax_t kMaxModelFileBytes = 2ull << 30;      // .gltf, .glb, .bin, images
 
 // Why `path` is not a readable regular file ("is a directory", "is not a regular file (a FIFO)",
 // "not found"), or "" when it is one. Symbolic links are followed.

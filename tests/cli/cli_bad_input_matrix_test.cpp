@@ -21,7 +21,9 @@ fs::path writeText(const fs::path& file, const std::string& text) {
     return file;
 }
 
-std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
+std::string q(const fs::path& p) {
+    return "'" + p.string() + "'";
+}
 
 struct BadInput {
     const char* name;
@@ -32,8 +34,10 @@ struct BadInput {
 
 // A scene rendering model `m.gltf` (or .glb) of the case folder to a.png.
 std::string renderModel(const fs::path& dir, const std::string& model) {
-    writeText(dir / "scene.json", R"({"version": 1, "render": {"width": 32, "height": 32, "msaa": 1},
-        "models": [{"path": ")" + model + "\"}]}");
+    writeText(dir / "scene.json",
+              R"({"version": 1, "render": {"width": 32, "height": 32, "msaa": 1},
+        "models": [{"path": ")" +
+                  model + "\"}]}");
     return "render " + q(dir / "scene.json") + " -o " + q(dir / "a.png");
 }
 
@@ -62,7 +66,8 @@ std::string glb(const std::string& jsonText, uint32_t declaredLength, uint32_t c
 }
 
 std::string scene(const fs::path& dir, const std::string& body) {
-    writeText(dir / "scene.json", "{\"version\": 1, \"render\": {\"width\": 32, \"height\": 32}" + body + "}");
+    writeText(dir / "scene.json",
+              "{\"version\": 1, \"render\": {\"width\": 32, \"height\": 32}" + body + "}");
     return "render " + q(dir / "scene.json") + " -o " + q(dir / "a.png");
 }
 
@@ -71,121 +76,198 @@ const float kInf = std::numeric_limits<float>::infinity();
 
 const std::vector<BadInput> kCases = {
     // Files that are not regular files: named as such, never opened (a FIFO would block).
-    {"SceneIsADirectory", [](const fs::path& d) { fs::create_directory(d / "s.json"); return "validate " + q(d / "s.json"); },
+    {"SceneIsADirectory",
+     [](const fs::path& d) {
+         fs::create_directory(d / "s.json");
+         return "validate " + q(d / "s.json");
+     },
      {"s.json", "is a directory"}},
-    {"SceneIsAFifo", [](const fs::path& d) { mkfifo((d / "s.json").c_str(), 0600); return "render " + q(d / "s.json") + " -o " + q(d / "a.png"); },
+    {"SceneIsAFifo",
+     [](const fs::path& d) {
+         mkfifo((d / "s.json").c_str(), 0600);
+         return "render " + q(d / "s.json") + " -o " + q(d / "a.png");
+     },
      {"s.json", "is not a regular file (a FIFO)"}},
-    {"ValidateFifo", [](const fs::path& d) { mkfifo((d / "s.json").c_str(), 0600); return "validate " + q(d / "s.json"); },
+    {"ValidateFifo",
+     [](const fs::path& d) {
+         mkfifo((d / "s.json").c_str(), 0600);
+         return "validate " + q(d / "s.json");
+     },
      {"s.json", "is not a regular file (a FIFO)"}},
-    {"SceneIsDevZero", [](const fs::path& d) { return "render /dev/zero -o " + q(d / "a.png"); },
+    {"SceneIsDevZero",
+     [](const fs::path& d) { return "render /dev/zero -o " + q(d / "a.png"); },
      {"/dev/zero", "is not a regular file (a character device)"}},
-    {"SceneIsDevUrandom", [](const fs::path&) { return std::string("validate /dev/urandom"); },
+    {"SceneIsDevUrandom",
+     [](const fs::path&) { return std::string("validate /dev/urandom"); },
      {"/dev/urandom", "is not a regular file"}},
-    {"ModelIsADirectory", [](const fs::path& d) { fs::create_directory(d / "m.gltf"); return renderModel(d, "m.gltf"); },
+    {"ModelIsADirectory",
+     [](const fs::path& d) {
+         fs::create_directory(d / "m.gltf");
+         return renderModel(d, "m.gltf");
+     },
      {"scene.json:/models/0/path", "m.gltf is a directory; expected a file"}},
-    {"ModelIsAFifo", [](const fs::path& d) { mkfifo((d / "m.gltf").c_str(), 0600); return renderModel(d, "m.gltf"); },
+    {"ModelIsAFifo",
+     [](const fs::path& d) {
+         mkfifo((d / "m.gltf").c_str(), 0600);
+         return renderModel(d, "m.gltf");
+     },
      {"scene.json:/models/0/path", "is not a regular file (a FIFO)"}},
-    {"ToleranceIsDevZero", [](const fs::path& d) {
+    {"ToleranceIsDevZero",
+     [](const fs::path& d) {
          writeText(d / "b.png", "x");
-         return "compare " + q(d / "b.png") + " " + q(d / "b.png") + " --tolerance /dev/zero"; },
+         return "compare " + q(d / "b.png") + " " + q(d / "b.png") + " --tolerance /dev/zero";
+     },
      {"/dev/zero", "is not a regular file"}},
-    {"ToleranceIsAFifo", [](const fs::path& d) {
+    {"ToleranceIsAFifo",
+     [](const fs::path& d) {
          mkfifo((d / "t.json").c_str(), 0600);
-         return "compare " + q(d / "x.png") + " " + q(d / "y.png") + " --tolerance " + q(d / "t.json"); },
+         return "compare " + q(d / "x.png") + " " + q(d / "y.png") + " --tolerance " +
+                q(d / "t.json");
+     },
      {"t.json", "is not a regular file (a FIFO)"}},
     // Numbers.
-    {"SceneNumberOverflow", [](const fs::path& d) { return scene(d, ", \"ambient\": 1e999"); },
+    {"SceneNumberOverflow",
+     [](const fs::path& d) { return scene(d, ", \"ambient\": 1e999"); },
      {"scene.json:/ambient", "does not fit a double"}},
-    {"SetNumberOverflow", [](const fs::path& d) { return scene(d, "") + " --set camera.fov=1e999"; },
+    {"SetNumberOverflow",
+     [](const fs::path& d) { return scene(d, "") + " --set camera.fov=1e999"; },
      {"--set 1 'camera.fov=1e999'", "does not fit a double"}},
-    {"SetHugeIndex", [](const fs::path& d) { return scene(d, "") + " --set 'lights[99999999999999999999]=1'"; },
+    {"SetHugeIndex",
+     [](const fs::path& d) { return scene(d, "") + " --set 'lights[99999999999999999999]=1'"; },
      {"--set 1", "index [99999999999999999999] is too large"}},
-    {"ExposureNaN", [](const fs::path& d) { return scene(d, "") + " --exposure nan"; }, {"--exposure", "/render/exposure"}},
-    {"ExposureInf", [](const fs::path& d) { return scene(d, "") + " --exposure inf"; }, {"--exposure", "/render/exposure"}},
-    {"ExposureHuge", [](const fs::path& d) { return scene(d, "") + " --exposure 1e300"; }, {"--exposure", "/render/exposure"}},
-    {"SingularSceneMatrix", [](const fs::path& d) {
-         return scene(d, R"(, "models": [{"builtin": "sphere", "transform": {"matrix": [0,0,0,0, 0,0,0,0, 0,0,0,0, 0,0,0,1]}}])"); },
+    {"ExposureNaN",
+     [](const fs::path& d) { return scene(d, "") + " --exposure nan"; },
+     {"--exposure: /render/exposure: not a finite number"}},
+    {"ExposureInf",
+     [](const fs::path& d) { return scene(d, "") + " --exposure inf"; },
+     {"--exposure: /render/exposure: not a finite number"}},
+    {"ExposureHuge",
+     [](const fs::path& d) { return scene(d, "") + " --exposure 1e300"; },
+     {"--exposure: /render/exposure: not a finite number"}},
+    {"SingularSceneMatrix",
+     [](const fs::path& d) {
+         return scene(
+             d,
+             R"(, "models": [{"builtin": "sphere", "transform": {"matrix": [0,0,0,0, 0,0,0,0, 0,0,0,0, 0,0,0,1]}}])");
+     },
      {"scene.json:/models/0/transform/matrix", "singular"}},
     // Duplicates.
-    {"DuplicateSceneKey", [](const fs::path& d) { return scene(d, ", \"render\": {\"width\": 8}"); },
+    {"DuplicateSceneKey",
+     [](const fs::path& d) { return scene(d, ", \"render\": {\"width\": 8}"); },
      {"scene.json:/render", "duplicate key 'render'"}},
-    {"DuplicateNestedKey", [](const fs::path& d) {
+    {"DuplicateNestedKey",
+     [](const fs::path& d) {
          writeText(d / "scene.json", R"({"version": 1, "camera": {"fov": 30, "fov": 60}})");
-         return "validate " + q(d / "scene.json"); },
+         return "validate " + q(d / "scene.json");
+     },
      {"scene.json:/camera/fov", "duplicate key 'fov'"}},
-    {"DuplicateAov", [](const fs::path& d) { return scene(d, "") + " --aov depth,normal,depth"; },
+    {"DuplicateAov",
+     [](const fs::path& d) { return scene(d, "") + " --aov depth,normal,depth"; },
      {"--aov depth,normal,depth", "'depth' is listed twice"}},
     // glTF: container and document.
-    {"GlbTruncatedHeader", [](const fs::path& d) { writeText(d / "m.glb", "glTF\x02"); return renderModel(d, "m.glb"); },
+    {"GlbTruncatedHeader",
+     [](const fs::path& d) {
+         writeText(d / "m.glb", "glTF\x02");
+         return renderModel(d, "m.glb");
+     },
      {"m.glb"}},
-    {"GlbChunkBeyondFile", [](const fs::path& d) {
+    {"GlbChunkBeyondFile",
+     [](const fs::path& d) {
          writeText(d / "m.glb", glb(R"({"asset":{"version":"2.0"}})", 1000, 900));
-         return renderModel(d, "m.glb"); },
+         return renderModel(d, "m.glb");
+     },
      {"m.glb"}},
-    {"GlbBadChunkType", [](const fs::path& d) {
+    {"GlbBadChunkType",
+     [](const fs::path& d) {
          std::string bytes = glb(R"({"asset":{"version":"2.0"}}  )", 48, 28);
          bytes.replace(16, 4, "JSOX");
          writeText(d / "m.glb", bytes);
-         return renderModel(d, "m.glb"); },
+         return renderModel(d, "m.glb");
+     },
      {"m.glb"}},
-    {"JsonThatIsNotGltf", [](const fs::path& d) { return renderGltf(d, json{{"version", 1}}); },
+    {"JsonThatIsNotGltf",
+     [](const fs::path& d) {
+         return renderGltf(d, json{{"version", 1}});
+     },
      {"m.gltf", "not a glTF 2.0 file"}},
-    {"AssetVersion1", [](const fs::path& d) {
+    {"AssetVersion1",
+     [](const fs::path& d) {
          json g = triangleGltf();
          g["asset"]["version"] = "1.0";
-         return renderGltf(d, g); },
+         return renderGltf(d, g);
+     },
      {"m.gltf", "asset.version is '1.0'"}},
     // glTF: data.
-    {"IndexBeyondVertexCount", [](const fs::path& d) {
+    {"IndexBeyondVertexCount",
+     [](const fs::path& d) {
          json g = triangleGltf();
-         const std::string bytes = floatBytes({0, 0, 0, 1, 0, 0, 0, 1, 0}) + uint16Bytes({0, 1, 7, 0});
+         const std::string bytes =
+             floatBytes({0, 0, 0, 1, 0, 0, 0, 1, 0}) + uint16Bytes({0, 1, 7, 0});
          g["buffers"][0]["uri"] = dataUri(bytes);
-         return renderGltf(d, g); },
+         return renderGltf(d, g);
+     },
      {"m.gltf", "meshes[0]", "index 7"}},
-    {"BufferViewBeyondBuffer", [](const fs::path& d) {
+    {"BufferViewBeyondBuffer",
+     [](const fs::path& d) {
          json g = triangleGltf();
          g["bufferViews"][0]["byteLength"] = 4000;
-         return renderGltf(d, g); },
+         return renderGltf(d, g);
+     },
      {"m.gltf", "bufferView"}},
-    {"SparseIndexOutOfRange", [](const fs::path& d) {
+    {"SparseIndexOutOfRange",
+     [](const fs::path& d) {
          json g = withExtraBytes(uint16Bytes({9, 0}));
          g["accessors"][0]["sparse"] = {{"count", 1},
                                         {"indices", {{"bufferView", 2}, {"componentType", 5123}}},
                                         {"values", {{"bufferView", 0}}}};
-         return renderGltf(d, g); },
+         return renderGltf(d, g);
+     },
      {"m.gltf", "accessor 0 (POSITION)", "sparse index 9 >= count 3"}},
-    {"NodeCycle", [](const fs::path& d) {
+    {"NodeCycle",
+     [](const fs::path& d) {
          json g = triangleGltf();
          g["nodes"] = json::array({{{"children", {1}}}, {{"children", {0}}, {"mesh", 0}}});
-         return renderGltf(d, g); },
+         return renderGltf(d, g);
+     },
      {"m.gltf", "node cycle"}},
-    {"NodeIsItsOwnChild", [](const fs::path& d) {
+    {"NodeIsItsOwnChild",
+     [](const fs::path& d) {
          json g = triangleGltf();
          g["nodes"][0]["children"] = {0};
-         return renderGltf(d, g); },
+         return renderGltf(d, g);
+     },
      {"m.gltf", "nodes[0]"}},
-    {"NaNPosition", [](const fs::path& d) {
+    {"NaNPosition",
+     [](const fs::path& d) {
          json g = triangleGltf();
          g["buffers"][0]["uri"] = dataUri(triangleBytes({0, 0, 0, kNaN, 0, 0, 0, 1, 0}));
          g["accessors"][0].erase("min");
          g["accessors"][0].erase("max");
-         return renderGltf(d, g); },
+         return renderGltf(d, g);
+     },
      {"m.gltf", "meshes[0] primitives[0]", "accessor 0 (POSITION): element 1 is not finite"}},
-    {"InfNormal", [](const fs::path& d) {
+    {"InfNormal",
+     [](const fs::path& d) {
          json g = withExtraBytes(floatBytes({0, 0, 1, 0, 0, 1, kInf, 0, 1}));
-         g["accessors"].push_back({{"bufferView", 2}, {"componentType", 5126}, {"count", 3}, {"type", "VEC3"}});
+         g["accessors"].push_back(
+             {{"bufferView", 2}, {"componentType", 5126}, {"count", 3}, {"type", "VEC3"}});
          g["meshes"][0]["primitives"][0]["attributes"]["NORMAL"] = 2;
-         return renderGltf(d, g); },
+         return renderGltf(d, g);
+     },
      {"m.gltf", "meshes[0] primitives[0]", "accessor 2 (NORMAL): element 2 is not finite"}},
-    {"InfNodeTranslation", [](const fs::path& d) {
+    {"InfNodeTranslation",
+     [](const fs::path& d) {
          json g = triangleGltf();
          g["nodes"][0]["translation"] = {1e39, 0, 0};
-         return renderGltf(d, g); },
+         return renderGltf(d, g);
+     },
      {"m.gltf", "nodes[0]", "translation[0]", "not a finite 32-bit float"}},
-    {"ZeroVertices", [](const fs::path& d) {
+    {"ZeroVertices",
+     [](const fs::path& d) {
          json g = triangleGltf();
          g["accessors"][0]["count"] = 0;
-         return renderGltf(d, g); },
+         return renderGltf(d, g);
+     },
      {"m.gltf", "accessor"}},
 };
 
@@ -197,13 +279,16 @@ TEST_P(BadInputMatrix, ExitsTwoWithALocatedMessageAndNoOutput) {
     const std::string args = c.setup(dir);
     const RunResult r = runPbrender(args, "timeout 60");
     EXPECT_EQ(r.exitCode, 2) << args << "\n" << r.err;
-    for (const std::string& part : c.expected) EXPECT_NE(r.err.find(part), std::string::npos) << part << "\n" << r.err;
+    for (const std::string& part : c.expected)
+        EXPECT_NE(r.err.find(part), std::string::npos) << part << "\n" << r.err;
     EXPECT_EQ(r.err.find("json.exception"), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(dir / "a.png"));
     fs::remove_all(dir);
 }
 
-std::string caseName(const ::testing::TestParamInfo<BadInput>& p) { return p.param.name; }
+std::string caseName(const ::testing::TestParamInfo<BadInput>& p) {
+    return p.param.name;
+}
 INSTANTIATE_TEST_SUITE_P(Cases, BadInputMatrix, ::testing::ValuesIn(kCases), caseName);
 
 }  // namespace

@@ -10,7 +10,9 @@ using nlohmann::json;
 
 namespace {
 
-bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+bool contains(const std::string& s, const std::string& part) {
+    return s.find(part) != std::string::npos;
+}
 
 class CliGltfAccess : public ::testing::Test {
   protected:
@@ -18,7 +20,8 @@ class CliGltfAccess : public ::testing::Test {
         dir_ = freshTempDir(::testing::UnitTest::GetInstance()->current_test_info()->name());
         fs::create_directories(dir_ / "model");
         std::ofstream(dir_ / "outside.bin", std::ios::binary) << triangleBytes();
-        std::ofstream(dir_ / "scene.json") << R"({"version": 1, "render": {"width": 32, "height": 32, "msaa": 1},
+        std::ofstream(dir_ / "scene.json")
+            << R"({"version": 1, "render": {"width": 32, "height": 32, "msaa": 1},
             "models": [{"path": "model/m.gltf"}]})";
     }
     // The triangle with its buffer read from `uri`.
@@ -28,14 +31,15 @@ class CliGltfAccess : public ::testing::Test {
         std::ofstream(dir_ / "model/m.gltf") << g.dump();
     }
     RunResult render(const std::string& flags = "") const {
-        return runPbrender("render '" + (dir_ / "scene.json").string() + "' -o '" + (dir_ / "a.png").string() +
-                           "' " + flags);
+        return runPbrender("render '" + (dir_ / "scene.json").string() + "' -o '" +
+                           (dir_ / "a.png").string() + "' " + flags);
     }
     void expectRefused(const std::vector<std::string>& parts) const {
         const RunResult r = render();
         EXPECT_EQ(r.exitCode, 2) << r.err;
         EXPECT_TRUE(contains(r.err, (dir_ / "model/m.gltf").string())) << r.err;
-        for (const std::string& part : parts) EXPECT_TRUE(contains(r.err, part)) << part << "\n" << r.err;
+        for (const std::string& part : parts)
+            EXPECT_TRUE(contains(r.err, part)) << part << "\n" << r.err;
         EXPECT_FALSE(fs::exists(dir_ / "a.png"));
     }
     fs::path dir_;
@@ -43,7 +47,8 @@ class CliGltfAccess : public ::testing::Test {
 
 TEST_F(CliGltfAccess, ParentFolderUriIsRefusedUnlessAllowed) {
     writeModel("../outside.bin");
-    expectRefused({"buffers[0].uri '../outside.bin' leads out of the model's folder", "--allow-external-paths"});
+    expectRefused({"buffers[0].uri '../outside.bin' leads out of the model's folder",
+                   "--allow-external-paths"});
     const RunResult r = render("--allow-external-paths");
     EXPECT_EQ(r.exitCode, 0) << r.err;
     EXPECT_TRUE(fs::exists(dir_ / "a.png"));

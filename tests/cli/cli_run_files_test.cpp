@@ -10,7 +10,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+bool contains(const std::string& s, const std::string& part) {
+    return s.find(part) != std::string::npos;
+}
 
 fs::path writeText(const fs::path& file, const std::string& text) {
     std::ofstream(file, std::ios::binary) << text;
@@ -25,8 +27,9 @@ class CliRunFiles : public ::testing::Test {
     }
     std::string q(const fs::path& p) const { return "'" + p.string() + "'"; }
     fs::path scene(const std::string& body) const {
-        return writeText(dir_ / "scene.json",
-                         R"({"version": 1, "render": {"width": 16, "height": 16, "msaa": 1})" + body + "}");
+        return writeText(
+            dir_ / "scene.json",
+            R"({"version": 1, "render": {"width": 16, "height": 16, "msaa": 1})" + body + "}");
     }
     // A PNG to use as an input (texture, panorama, compared image).
     fs::path makePng(const std::string& name) const {
@@ -35,11 +38,12 @@ class CliRunFiles : public ::testing::Test {
         return png;
     }
     // Expects exit 2 with every part in the message, and `input` still holding `before`.
-    void refused(const std::string& args, const std::vector<std::string>& parts, const fs::path& input,
-                 const std::string& before) {
+    void refused(const std::string& args, const std::vector<std::string>& parts,
+                 const fs::path& input, const std::string& before) {
         const RunResult r = runPbrender(args);
         EXPECT_EQ(r.exitCode, 2) << args << "\n" << r.err;
-        for (const std::string& part : parts) EXPECT_TRUE(contains(r.err, part)) << part << "\n" << r.err;
+        for (const std::string& part : parts)
+            EXPECT_TRUE(contains(r.err, part)) << part << "\n" << r.err;
         EXPECT_EQ(readFile(input), before) << input << " was overwritten by: " << args;
     }
     fs::path dir_;
@@ -48,14 +52,16 @@ class CliRunFiles : public ::testing::Test {
 TEST_F(CliRunFiles, NulInASceneOutputIsRejectedNotCutShort) {
     const fs::path s = scene(R"(, "output": "victim.txt\u0000.png")");
     refused("render " + q(s), {"scene.json:/output", "NUL"}, dir_ / "victim.txt", "precious");
-    refused("render " + q(s) + " --dump-scene", {"scene.json:/output", "NUL"}, dir_ / "victim.txt", "precious");
+    refused("render " + q(s) + " --dump-scene", {"scene.json:/output", "NUL"}, dir_ / "victim.txt",
+            "precious");
 }
 
 TEST_F(CliRunFiles, NulInASetOrAModelPathIsRejected) {
     const fs::path s = scene("");
     refused("render " + q(s) + R"( --set 'output="victim.txt\u0000.png"')",
             {"--set 1", "/output", "NUL"}, dir_ / "victim.txt", "precious");
-    refused("render " + q(s) + R"( --set 'models=[{"path": "victim.txt\u0000.gltf"}]' -o )" + q(dir_ / "a.png"),
+    refused("render " + q(s) + R"( --set 'models=[{"path": "victim.txt\u0000.gltf"}]' -o )" +
+                q(dir_ / "a.png"),
             {"/models/0/path", "NUL"}, dir_ / "victim.txt", "precious");
     EXPECT_FALSE(fs::exists(dir_ / "a.png"));
 }
@@ -65,15 +71,19 @@ TEST_F(CliRunFiles, StatsCannotOverwriteTheSceneOrAnImageOutput) {
     const std::string before = readFile(s);
     refused("render " + q(s) + " -o " + q(dir_ / "a.png") + " --stats " + q(s),
             {"--stats", "is also the scene file"}, s, before);
-    const RunResult r = runPbrender("render " + q(s) + " -o " + q(dir_ / "a.png") + " --stats " + q(dir_ / "a.png"));
+    const RunResult r = runPbrender("render " + q(s) + " -o " + q(dir_ / "a.png") + " --stats " +
+                                    q(dir_ / "a.png"));
     EXPECT_EQ(r.exitCode, 2) << r.err;
-    EXPECT_TRUE(contains(r.err, "--stats " + (dir_ / "a.png").string() + ": is the same file as -o")) << r.err;
+    EXPECT_TRUE(
+        contains(r.err, "--stats " + (dir_ / "a.png").string() + ": is the same file as -o"))
+        << r.err;
     EXPECT_FALSE(fs::exists(dir_ / "a.png"));
 }
 
 TEST_F(CliRunFiles, TwoOutputsNamingOneFileAreRefused) {
     const fs::path s = scene("");
-    RunResult r = runPbrender("render " + q(s) + " -o " + q(dir_ / "a.png") + " -o " + q(dir_ / "sub/../a.png"));
+    RunResult r = runPbrender("render " + q(s) + " -o " + q(dir_ / "a.png") + " -o " +
+                              q(dir_ / "sub/../a.png"));
     EXPECT_EQ(r.exitCode, 2) << r.err;
     EXPECT_TRUE(contains(r.err, "is the same file as -o")) << r.err;
     EXPECT_FALSE(fs::exists(dir_ / "a.png"));
@@ -88,11 +98,12 @@ TEST_F(CliRunFiles, OutputThatIsThePanoramaOrATextureIsRefused) {
     const fs::path pano = makePng("pano.png");
     const std::string panoBytes = readFile(pano);
     const fs::path s = scene(R"(, "environment": {"type": "panorama", "file": "pano.png"})");
-    refused("render " + q(s) + " -o " + q(pano), {"-o " + pano.string(), "scene.json:/environment/file"}, pano,
-            panoBytes);
+    refused("render " + q(s) + " -o " + q(pano),
+            {"-o " + pano.string(), "scene.json:/environment/file"}, pano, panoBytes);
     // Through a symbolic link: the identity of the file counts, not its name.
     fs::create_symlink(pano, dir_ / "link.png");
-    refused("render " + q(s) + " -o " + q(dir_ / "link.png"), {"scene.json:/environment/file"}, pano, panoBytes);
+    refused("render " + q(s) + " -o " + q(dir_ / "link.png"), {"scene.json:/environment/file"},
+            pano, panoBytes);
 
     const fs::path tex = makePng("tex.png");
     const std::string texBytes = readFile(tex);
@@ -111,8 +122,8 @@ TEST_F(CliRunFiles, OutputThatIsAFileOfTheGltfIsRefused) {
     gltf["meshes"][0]["primitives"][0]["material"] = 0;
     writeText(dir_ / "m.gltf", gltf.dump());
     const fs::path s = scene(R"(, "models": [{"path": "m.gltf"}])");
-    refused("render " + q(s) + " -o " + q(tex), {"-o " + tex.string(), "a file of model 0 (m.gltf)"}, tex,
-            texBytes);
+    refused("render " + q(s) + " -o " + q(tex),
+            {"-o " + tex.string(), "a file of model 0 (m.gltf)"}, tex, texBytes);
     const std::string model = readFile(dir_ / "m.gltf");
     refused("render " + q(s) + " --stats " + q(dir_ / "m.gltf") + " -o " + q(dir_ / "a.png"),
             {"--stats", "/models/0/path"}, dir_ / "m.gltf", model);
@@ -123,9 +134,10 @@ TEST_F(CliRunFiles, CompareOutputsCannotOverwriteAnInputImage) {
     const fs::path cand = makePng("cand.png");
     const std::string refBytes = readFile(ref);
     for (const char* flag : {"--diff", "--diff-abs", "--report", "--junit"}) {
-        const std::string target = std::string(flag) == "--report" || std::string(flag) == "--junit"
-                                       ? q(cand) : q(ref);
-        const RunResult r = runPbrender("compare " + q(ref) + " " + q(cand) + " " + flag + " " + target);
+        const std::string target =
+            std::string(flag) == "--report" || std::string(flag) == "--junit" ? q(cand) : q(ref);
+        const RunResult r =
+            runPbrender("compare " + q(ref) + " " + q(cand) + " " + flag + " " + target);
         EXPECT_EQ(r.exitCode, 2) << flag << "\n" << r.err;
         EXPECT_TRUE(contains(r.err, flag)) << r.err;
         EXPECT_TRUE(contains(r.err, "an input of this run")) << r.err;

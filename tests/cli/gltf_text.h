@@ -5,9 +5,8 @@
 #include <cstdint>
 #include <cstring>
 #include <initializer_list>
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 inline std::string base64(const std::string& bytes) {
     static const char* kAlphabet =
@@ -42,7 +41,8 @@ inline std::string dataUri(const std::string& bytes) {
 }
 
 // Buffer 0: three positions (36 bytes) then the indices 0, 1, 2 (6 bytes, padded to 8).
-inline std::string triangleBytes(std::initializer_list<float> positions = {0, 0, 0, 1, 0, 0, 0, 1, 0}) {
+inline std::string triangleBytes(std::initializer_list<float> positions = {0, 0, 0, 1, 0, 0, 0, 1,
+                                                                           0}) {
     return floatBytes(positions) + uint16Bytes({0, 1, 2, 0});
 }
 
@@ -54,18 +54,17 @@ inline nlohmann::json triangleGltf() {
         {"scenes", json::array({{{"nodes", {0}}}})},
         {"nodes", json::array({{{"mesh", 0}}})},
         {"meshes", json::array({{{"primitives", json::array({{{"attributes", {{"POSITION", 0}}},
-                                                               {"indices", 1}}})}}})},
+                                                              {"indices", 1}}})}}})},
         {"buffers", json::array({{{"byteLength", 44}, {"uri", dataUri(triangleBytes())}}})},
         {"bufferViews", json::array({{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", 36}},
                                      {{"buffer", 0}, {"byteOffset", 36}, {"byteLength", 6}}})},
-        {"accessors", json::array({{{"bufferView", 0},
-                                    {"componentType", 5126},
-                                    {"count", 3},
-                                    {"type", "VEC3"},
-                                    {"min", {0, 0, 0}},
-                                    {"max", {1, 1, 0}}},
-                                   {{"bufferView", 1},
-                                    {"componentType", 5123},
-                                    {"count", 3},
-                                    {"type", "SCALAR"}}})}};
+        {"accessors",
+         json::array(
+             {{{"bufferView", 0},
+               {"componentType", 5126},
+               {"count", 3},
+               {"type", "VEC3"},
+               {"min", {0, 0, 0}},
+               {"max", {1, 1, 0}}},
+              {{"bufferView", 1}, {"componentType", 5123}, {"count", 3}, {"type", "SCALAR"}}})}};
 }
