@@ -161,6 +161,13 @@ const std::vector<BadInput> kCases = {
          return "validate " + q(d / "scene.json");
      },
      {"scene.json:/camera/fov", "duplicate key 'fov'"}},
+    {"DuplicateToleranceKey",
+     [](const fs::path& d) {
+         writeText(d / "t.json", R"({"threshold": 0.1, "threshold": 0.5})");
+         return "compare " + q(d / "x.png") + " " + q(d / "y.png") + " --tolerance " +
+                q(d / "t.json");
+     },
+     {"t.json:/threshold", "duplicate key 'threshold'"}},
     {"DuplicateAov",
      [](const fs::path& d) { return scene(d, "") + " --aov depth,normal,depth"; },
      {"--aov depth,normal,depth", "'depth' is listed twice"}},
