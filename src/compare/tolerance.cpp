@@ -3,11 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "core/error.h"
+#include "core/input_file.h"
 #include "core/json_text.h"
 #include "core/suggest.h"
 
@@ -161,11 +160,8 @@ Tolerance parseTolerance(std::string_view text, const std::string& where) {
 }
 
 ToleranceSpec readToleranceSpec(const std::filesystem::path& path) {
-    std::ifstream in(path);
-    if (!in) throw InputError(path.string(), "cannot read tolerance file");
-    std::stringstream text;
-    text << in.rdbuf();
-    return parseToleranceSpec(text.str(), path.string());
+    // Bounded and regular files only: a FIFO or /dev/zero as --tolerance must not block or grow.
+    return parseToleranceSpec(readInputFile(path, kMaxToleranceFileBytes, "a tolerance file"), path.string());
 }
 
 Tolerance readToleranceFile(const std::filesystem::path& path) {
