@@ -210,7 +210,9 @@ class Suite:
         for n in (256, 512, 1024, 2048, 4096):
             cases.append(Case(f"res-{n}", helmet + ["--width", str(n), "--height", str(n)], group="resolution"))
         for n in (1, 4, 16, 64):
-            cases.append(Case(f"helmets-{n}", ["render", self.helmet_grid_scene(n)], group="triangles"))
+            # The grid's glTF links the shared helmet's buffer and textures: outside its folder.
+            cases.append(Case(f"helmets-{n}", ["render", self.helmet_grid_scene(n), "--allow-external-paths"],
+                              group="triangles"))
         for n in (1, 4, 16, 64, 256):
             cases.append(Case(f"lights-{n}", ["render", self.lights_scene(n)], group="lights"))
         for n in (1, 2):

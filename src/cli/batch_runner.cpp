@@ -31,7 +31,6 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-constexpr int kBatchPngCompression = 2;
 
 // Frames allocate several 512²-and-up float images each; glibc would mmap and unmap each one,
 // paying page faults and zeroing every frame. Keeping them in the heap makes reuse free.
@@ -141,9 +140,7 @@ void BatchRunner::runScene(const Scene& scene, double parseMs, size_t sceneCount
     std::optional<Progress> progress;
     if (batch) progress.emplace(label, int(frames.size()), a_.progressEvery);
     std::unique_ptr<VideoPipe> pipe;
-    // Batches favour encoding speed: zlib level 2 costs ~40 % of level 6's time for ~15 % larger
-    // PNGs.
-    const int pngCompression = batch ? kBatchPngCompression : DisplayOptions{}.pngCompression;
+    const int pngCompression = DisplayOptions{}.pngCompression;
     DisplayOptions display{scene.render.exposureEV, scene.render.toneMapper, pngCompression};
 
     FrameEncoder encoder(

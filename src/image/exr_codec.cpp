@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <cstring>
 #include <memory>
+#include <thread>
 
 #include "core/error.h"
 #include "image/codecs.h"
@@ -43,11 +44,20 @@ std::vector<std::string> channelOrder(const Imf::ChannelList& list) {
     return first;
 }
 
+// OpenEXR (de)compresses blocks of scanlines on its global thread pool, which is empty unless set.
+int exrThreads() {
+    static const int threads = [] {
+        Imf::setGlobalThreadCount(int(std::max(1u, std::thread::hardware_concurrency())));
+        return Imf::globalThreadCount();
+    }();
+    return threads;
+}
+
 }  // namespace
 
 Decoded readExr(const fs::path& path, bool headerOnly) {
     try {
-        Imf::InputFile file(path.c_str(), Imf::globalThreadCount());
+        Imf::InputFile file(path.c_str(), exrThreads());
         const Imath::Box2i dw = file.header().dataWindow();
         const std::vector<std::string> names = channelOrder(file.header().channels());
         Decoded out;
@@ -82,7 +92,7 @@ void writeExr(const fs::path& path, const fs::path& target, const float* pixels,
         for (const auto& [key, value] : meta) header.insert(key, Imf::StringAttribute(value));
         const Imf::PixelType stored = layout.fullFloat ? Imf::FLOAT : Imf::HALF;
         for (const std::string& name : layout.channelNames) header.channels().insert(name, Imf::Channel(stored));
-        Imf::OutputFile file(path.c_str(), header, Imf::globalThreadCount());
+        Imf::OutputFile file(path.c_str(), header, exrThreads());
         // OpenEXR does not convert float frame buffers to half channels when writing: halves are made here.
         std::vector<Imath::half> halves;
         if (!layout.fullFloat) halves.assign(pixels, pixels + size_t(width) * size_t(height) * size_t(channels));

@@ -114,20 +114,9 @@ void writeExr(const fs::path& path, const Image& linear, const ImageMetadata& me
 
 void writePng(const fs::path& path, const Image& linear, const ImageMetadata& meta,
               const DisplayOptions& options) {
-    // The renderer's radiance is premultiplied by coverage; PNG stores straight alpha.
-    Image straight = linear;
-    if (straight.channels == 4)
-        for (size_t i = 0; i < straight.pixelCount(); ++i) {
-            float* p = straight.pixels.data() + i * 4;
-            if (p[3] > 0.0f && p[3] < 1.0f)
-                for (int c = 0; c < 3; ++c) p[c] /= p[3];
-        }
-    const Image display = toDisplay(straight, options.exposureEV, options.toneMapper);
-    std::vector<uint8_t> bytes(display.pixels.size());
-    std::transform(display.pixels.begin(), display.pixels.end(), bytes.begin(),
-                   [](float v) { return uint8_t(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f)); });
+    const std::vector<uint8_t> bytes = toDisplayBytes(linear, options.exposureEV, options.toneMapper, true);
     writeAtomically(path, [&](const fs::path& temp) {
-        codec::writePng(temp, path, bytes.data(), display.width, display.height, display.channels, meta,
+        codec::writePng(temp, path, bytes.data(), linear.width, linear.height, linear.channels, meta,
                         std::clamp(options.pngCompression, 0, 9));
     });
 }

@@ -27,7 +27,9 @@ struct ExrOptions {
 struct DisplayOptions {
     float exposureEV = 0.0f;
     ToneMapper toneMapper = ToneMapper::Neutral;
-    int pngCompression = 6;  // zlib level 0-9: 6 (libpng's default) for stills; batches use 2 (≈2.5× faster, ≈15 % larger)
+    // zlib level 0-9 (with the Paeth row filter). 2: a 2048² render encodes in 265 ms instead of
+    // libpng's default (6, adaptive filters) 975 ms, for 19 % larger files (bench/README.md).
+    int pngCompression = 2;
 };
 
 // Linear, scene-referred radiance; RGBA half unless options.fullFloat. Atomic.

@@ -1,5 +1,7 @@
 #include "image/tonemap.h"
 
+#include "core/parallel_for.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -102,6 +104,33 @@ float linearToSrgb(float v) {
 
 float srgbToLinear(float v) {
     return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f);
+}
+
+std::vector<uint8_t> toDisplayBytes(const Image& linear, float exposureEV, ToneMapper op, bool straightAlpha) {
+    const int channels = linear.channels;
+    std::vector<uint8_t> bytes(linear.pixels.size());
+    const auto quantize = [](float v) { return uint8_t(std::clamp(v, 0.0f, 1.0f) * 255.0f + 0.5f); };
+    constexpr int kRowsPerTask = 32;
+    parallelFor(size_t((linear.height + kRowsPerTask - 1) / kRowsPerTask), [&](size_t task) {
+        const size_t first = task * kRowsPerTask * size_t(linear.width);
+        const size_t last = std::min(linear.pixelCount(), first + kRowsPerTask * size_t(linear.width));
+        for (size_t i = first; i < last; ++i) {
+            const float* src = linear.pixels.data() + i * size_t(channels);
+            uint8_t* dst = bytes.data() + i * size_t(channels);
+            if (channels < 3) {
+                for (int c = 0; c < channels; ++c) dst[c] = quantize(linearToSrgb(src[c]));
+                continue;
+            }
+            float rgb[3] = {src[0], src[1], src[2]};
+            if (straightAlpha && channels == 4 && src[3] > 0.0f && src[3] < 1.0f)
+                for (float& v : rgb) v /= src[3];
+            float mapped[3];
+            toneMapPixel(rgb, mapped, exposureEV, op);
+            for (int c = 0; c < 3; ++c) dst[c] = quantize(linearToSrgb(mapped[c]));
+            for (int c = 3; c < channels; ++c) dst[c] = quantize(src[c]);
+        }
+    });
+    return bytes;
 }
 
 Image toDisplay(const Image& linear, float exposureEV, ToneMapper op) {

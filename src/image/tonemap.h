@@ -1,6 +1,8 @@
 // Display transform for LDR outputs: exposure, a tone-mapping operator, then sRGB encoding.
 #pragma once
 
+#include <cstdint>
+
 #include <optional>
 #include <string>
 #include <string_view>
@@ -30,5 +32,10 @@ float srgbToLinear(float encoded);
 
 // Display-referred copy of `linear`: exposure + tone mapping + sRGB encoding; alpha unchanged.
 Image toDisplay(const Image& linear, float exposureEV, ToneMapper op);
+
+// The same as 8-bit values (rounded to nearest), in one pass over the pixels on all cores and
+// without float copies of the image. With `straightAlpha`, colour is divided by alpha first (the
+// renderer's radiance is premultiplied by coverage; PNG stores straight alpha).
+std::vector<uint8_t> toDisplayBytes(const Image& linear, float exposureEV, ToneMapper op, bool straightAlpha);
 
 }  // namespace pbr
