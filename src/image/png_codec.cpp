@@ -108,6 +108,21 @@ void writePngTo(PngState& s, const PngWrite& job, const fs::path& target) {
         throw InputError(target.string(), std::string("cannot write PNG: ") + s.message);
 }
 
+// libpng's write structures for one image, destroyed with it.
+struct PngWriteState : PngState {
+    PngWriteState() {
+        png = png_create_write_struct(PNG_LIBPNG_VER_STRING, static_cast<PngState*>(this), onPngError, onPngWarning);
+        info = png ? png_create_info_struct(png) : nullptr;
+        if (!info) {
+            png_destroy_write_struct(&png, nullptr);
+            throw RenderError("libpng: out of memory");
+        }
+    }
+    ~PngWriteState() { png_destroy_write_struct(&png, &info); }
+    PngWriteState(const PngWriteState&) = delete;
+    PngWriteState& operator=(const PngWriteState&) = delete;
+};
+
 void checkWriteArgs(int width, int height, int channels, const fs::path& target) {
     PBR_CHECK(width > 0 && height > 0 && channels >= 1 && channels <= 4,
               target.string() + ": PNG of " + std::to_string(width) + "x" + std::to_string(height) + "x" +
@@ -157,14 +172,7 @@ void writePng(const fs::path& path, const fs::path& target, const uint8_t* bytes
               int channels, const ImageMetadata& meta, int zlibLevel) {
     checkWriteArgs(width, height, channels, target);
     File f = openFile(path, "wb", target);
-    PngState s;
-    s.png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &s, onPngError, onPngWarning);
-    s.info = s.png ? png_create_info_struct(s.png) : nullptr;
-    PBR_CHECK(s.info != nullptr, "libpng: out of memory");
-    struct Destroy {
-        PngState& s;
-        ~Destroy() { png_destroy_write_struct(&s.png, &s.info); }
-    } destroy{s};
+    PngWriteState s;
     png_init_io(s.png, f.get());
     writePngTo(s, {bytes, width, height, channels, zlibLevel, &meta}, target);
     if (std::fflush(f.get()) != 0 || std::ferror(f.get()))
@@ -174,14 +182,7 @@ void writePng(const fs::path& path, const fs::path& target, const uint8_t* bytes
 std::vector<uint8_t> encodePng(const uint8_t* bytes, int width, int height, int channels, int zlibLevel) {
     checkWriteArgs(width, height, channels, "PNG in memory");
     std::vector<uint8_t> out;
-    PngState s;
-    s.png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &s, onPngError, onPngWarning);
-    s.info = s.png ? png_create_info_struct(s.png) : nullptr;
-    PBR_CHECK(s.info != nullptr, "libpng: out of memory");
-    struct Destroy {
-        PngState& s;
-        ~Destroy() { png_destroy_write_struct(&s.png, &s.info); }
-    } destroy{s};
+    PngWriteState s;
     png_set_write_fn(
         s.png, &out,
         [](png_structp png, png_bytep data, png_size_t size) {
