@@ -27,9 +27,19 @@ fs::path folderOf(const fs::path& target) {
     return target.parent_path().empty() ? fs::path(".") : target.parent_path();
 }
 
+// A symbolic link is written through: the file it names is replaced and the link stays a link
+// (as a shell redirection would), instead of the link itself becoming a regular file.
+fs::path resolvedTarget(const fs::path& target) {
+    std::error_code ec;
+    if (!fs::is_symlink(target, ec)) return target;
+    const fs::path real = fs::weakly_canonical(target, ec);
+    return ec ? target : real;
+}
+
 }  // namespace
 
-void writeAtomically(const fs::path& target, const std::function<void(const fs::path&)>& write) {
+void writeAtomically(const fs::path& requested, const std::function<void(const fs::path&)>& write) {
+    const fs::path target = resolvedTarget(requested);
     createOutputFolder(target);
     const fs::path temp = temporarySibling(target);
     try {
@@ -48,6 +58,13 @@ void checkWritable(const fs::path& target) {
     std::error_code ec;
     if (fs::is_directory(target, ec))
         throw InputError(target.string(), "output path is a folder, expected a file name");
+    // Mode bits, not access(2): root may write anything, but a file someone made read-only is
+    // not to be replaced silently.
+    const fs::file_status existingFile = fs::status(target, ec);
+    if (!ec && fs::is_regular_file(existingFile) &&
+        (existingFile.permissions() & (fs::perms::owner_write | fs::perms::group_write | fs::perms::others_write)) ==
+            fs::perms::none)
+        throw InputError(target.string(), "output file is read-only: remove it or make it writable to replace it");
     // The nearest folder that exists: the missing ones below it are created when writing.
     fs::path existing = folderOf(target);
     while (!fs::exists(existing, ec) && existing.has_relative_path() &&

@@ -79,6 +79,35 @@ TEST(AtomicFile, CheckWritableRejectsAReadOnlyAncestor) {
     fs::permissions(dir, fs::perms::owner_all);
 }
 
+// issue 13: a read-only output was silently replaced, a symlinked one became a regular file.
+TEST(AtomicFile, AReadOnlyOutputFileIsRefusedAndKept) {
+    const fs::path dir = freshDir("readonly_file");
+    const fs::path target = dir / "keep.png";
+    std::ofstream(target) << "precious";
+    fs::permissions(target, fs::perms::owner_read | fs::perms::group_read | fs::perms::others_read);
+    try {
+        pbr::checkWritable(target);
+        FAIL() << "expected InputError";
+    } catch (const pbr::InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("read-only"), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(slurp(target), "precious");
+    fs::permissions(target, fs::perms::owner_all);
+    fs::remove_all(dir);
+}
+
+TEST(AtomicFile, ASymlinkedOutputIsWrittenThroughAndStaysALink) {
+    const fs::path dir = freshDir("symlink");
+    const fs::path real = dir / "real.txt", link = dir / "link.txt";
+    std::ofstream(real) << "old";
+    fs::create_symlink(real, link);
+    pbr::writeAtomically(link, [](const fs::path& temp) { std::ofstream(temp) << "new"; });
+    EXPECT_TRUE(fs::is_symlink(link));
+    EXPECT_EQ(slurp(real), "new");
+    EXPECT_EQ(slurp(link), "new");
+    fs::remove_all(dir);
+}
+
 TEST(AtomicFile, WriteCreatesMissingFolders) {
     const fs::path dir = freshDir("mkdir");
     const fs::path target = dir / "a" / "b" / "c.txt";
