@@ -49,8 +49,7 @@ std::vector<std::string> textureOverrides(const ModelDesc& desc) {
     std::vector<std::string> out;
     for (const MaterialOverride& m : desc.materials) {
         std::string t;
-        for (const auto* slot : {&m.baseColorTexture, &m.metallicRoughnessTexture, &m.normalTexture,
-                                 &m.occlusionTexture, &m.emissiveTexture})
+        for (const auto& [key, slot] : MaterialOverride::textureOverrides(m))
             t += "|" + (*slot ? (*slot)->string() : std::string());
         if (t.find_first_not_of('|') != std::string::npos)
             out.push_back(m.name.value_or("") + "#" + std::to_string(m.index.value_or(-1)) + t);

@@ -18,13 +18,7 @@ std::vector<RunFile> sceneInputs(const Scene& scene) {
         const std::string at = file + ":/models/" + std::to_string(i);
         if (!m.path.empty()) inputs.push_back({m.path, at + "/path"});
         for (const MaterialOverride& o : m.materials) {
-            const std::pair<const char*, const std::optional<fs::path>*> textures[] = {
-                {"baseColorTexture", &o.baseColorTexture},
-                {"metallicRoughnessTexture", &o.metallicRoughnessTexture},
-                {"normalTexture", &o.normalTexture},
-                {"occlusionTexture", &o.occlusionTexture},
-                {"emissiveTexture", &o.emissiveTexture}};
-            for (const auto& [key, texture] : textures)
+            for (const auto& [key, texture] : MaterialOverride::textureOverrides(o))
                 if (*texture) inputs.push_back({**texture, o.where + "/" + key});
         }
     }

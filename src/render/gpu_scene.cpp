@@ -158,11 +158,8 @@ DefaultTextures::DefaultTextures(gpu::Context& ctx) {
 std::string gpuModelKey(const ModelDesc& desc) {
     std::string key = desc.builtin.empty() ? "file:" + desc.path.string() : "builtin:" + desc.builtin;
     for (const MaterialOverride& m : desc.materials) {
-        const std::optional<std::filesystem::path>* textures[] = {&m.baseColorTexture, &m.metallicRoughnessTexture,
-                                                                  &m.normalTexture, &m.occlusionTexture,
-                                                                  &m.emissiveTexture};
         std::string part;
-        for (const auto* t : textures) part += "|" + (*t ? (*t)->string() : std::string());
+        for (const auto& [slotKey, t] : MaterialOverride::textureOverrides(m)) part += "|" + (*t ? (*t)->string() : std::string());
         if (part.find_first_not_of('|') == std::string::npos) continue;  // factors only: same device data
         key += "\n" + (m.name ? "name:" + *m.name : "index:" + std::to_string(m.index.value_or(-1))) + part;
     }

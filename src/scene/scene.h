@@ -2,10 +2,13 @@
 // scene parser (scene_json.h) from a JSON file, or by defaultScene().
 #pragma once
 
+#include <array>
 #include <filesystem>
 #include <memory>
 #include <optional>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -40,6 +43,19 @@ struct MaterialOverride {
     // Texture replacements: resolved absolute paths of image files.
     std::optional<std::filesystem::path> baseColorTexture, metallicRoughnessTexture,
         normalTexture, occlusionTexture, emissiveTexture;
+
+    // The texture replacements with their scene keys, in glTF slot order (the one list that
+    // parsing, --dump-scene, input checks and device-model keys walk).
+    template <class Self>
+    static auto textureOverrides(Self& m) {
+        using Slot = std::conditional_t<std::is_const_v<Self>, const std::optional<std::filesystem::path>,
+                                        std::optional<std::filesystem::path>>;
+        return std::array<std::pair<const char*, Slot*>, 5>{{{"baseColorTexture", &m.baseColorTexture},
+                                                             {"metallicRoughnessTexture", &m.metallicRoughnessTexture},
+                                                             {"normalTexture", &m.normalTexture},
+                                                             {"occlusionTexture", &m.occlusionTexture},
+                                                             {"emissiveTexture", &m.emissiveTexture}}};
+    }
 };
 
 struct ModelDesc {

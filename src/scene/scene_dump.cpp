@@ -47,13 +47,7 @@ json materialFields(const MaterialOverride& m) {
     if (m.alphaMode) j["alphaMode"] = enumName(alphaModeNames(), *m.alphaMode);
     if (m.alphaCutoff) j["alphaCutoff"] = num(*m.alphaCutoff);
     if (m.doubleSided) j["doubleSided"] = *m.doubleSided;
-    const std::pair<const char*, const std::optional<std::filesystem::path>*> textures[] = {
-        {"baseColorTexture", &m.baseColorTexture},
-        {"metallicRoughnessTexture", &m.metallicRoughnessTexture},
-        {"normalTexture", &m.normalTexture},
-        {"occlusionTexture", &m.occlusionTexture},
-        {"emissiveTexture", &m.emissiveTexture}};
-    for (const auto& [key, slot] : textures)
+    for (const auto& [key, slot] : MaterialOverride::textureOverrides(m))
         if (*slot) j[key] = slot->value().string();
     return j;
 }

@@ -87,13 +87,7 @@ void parseMaterialFields(ParseContext& ctx, ObjectReader& r, MaterialOverride& m
         if (auto a = readEnum(d, lowered, r.at("alphaMode"), alphaModeNames(), "alpha mode"))
             m.alphaMode = *a;
     }
-    const std::pair<const char*, std::optional<std::filesystem::path>*> textures[] = {
-        {"baseColorTexture", &m.baseColorTexture},
-        {"metallicRoughnessTexture", &m.metallicRoughnessTexture},
-        {"normalTexture", &m.normalTexture},
-        {"occlusionTexture", &m.occlusionTexture},
-        {"emissiveTexture", &m.emissiveTexture}};
-    for (const auto& [key, slot] : textures)
+    for (const auto& [key, slot] : MaterialOverride::textureOverrides(m))
         if (const json* v = r.get(key))
             if (auto p = readPath(d, ctx.roots, *v, r.at(key), PathKind::File)) *slot = *p;
 }

@@ -16,11 +16,6 @@ using nlohmann::json;
 
 namespace {
 
-fs::path writeText(const fs::path& file, const std::string& text) {
-    std::ofstream(file, std::ios::binary) << text;
-    return file;
-}
-
 std::string q(const fs::path& p) {
     return "'" + p.string() + "'";
 }

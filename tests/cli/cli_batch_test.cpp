@@ -16,10 +16,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-bool contains(const std::string& s, const std::string& part) {
-    return s.find(part) != std::string::npos;
-}
-
 // 6 frames: the camera orbits 180°, the light dims, the sphere's roughness rises.
 const char* kScene = R"({"version": 1,
   "models": [{"builtin": "sphere"}],

@@ -10,9 +10,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-bool contains(const std::string& s, const std::string& part) {
-    return s.find(part) != std::string::npos;
-}
 std::string quoted(const fs::path& p) {
     return "'" + p.string() + "'";
 }

@@ -5,8 +5,6 @@
 
 namespace {
 
-bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
-
 TEST(CliDevice, InfoListsLavapipeAndLibraries) {
     const RunResult r = runPbrender("info");
     ASSERT_EQ(r.exitCode, 0) << r.err;

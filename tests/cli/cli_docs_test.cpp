@@ -11,10 +11,6 @@
 
 namespace {
 
-bool contains(const std::string& s, const std::string& part) {
-    return s.find(part) != std::string::npos;
-}
-
 std::set<std::string> flagsIn(const std::string& text) {
     std::set<std::string> flags;
     const std::regex flag("(^|[\\s\\[(`,])(--[a-z][a-z0-9-]*)");

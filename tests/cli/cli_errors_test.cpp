@@ -8,15 +8,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-bool contains(const std::string& s, const std::string& part) {
-    return s.find(part) != std::string::npos;
-}
-
-fs::path writeText(const fs::path& file, const std::string& text) {
-    std::ofstream(file, std::ios::binary) << text;
-    return file;
-}
-
 class CliErrors : public ::testing::Test {
   protected:
     void SetUp() override {

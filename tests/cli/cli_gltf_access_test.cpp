@@ -10,10 +10,6 @@ using nlohmann::json;
 
 namespace {
 
-bool contains(const std::string& s, const std::string& part) {
-    return s.find(part) != std::string::npos;
-}
-
 class CliGltfAccess : public ::testing::Test {
   protected:
     void SetUp() override {

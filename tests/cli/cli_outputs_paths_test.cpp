@@ -11,10 +11,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-bool contains(const std::string& s, const std::string& part) {
-    return s.find(part) != std::string::npos;
-}
-
 const std::string kSmall = "render --width 16 --height 16 --msaa 1 ";
 
 std::string quoted(const fs::path& p) {

@@ -12,8 +12,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
-
 TEST(CliOutputs, AovsBecomeNamedExrChannels) {
     const auto dir = freshTempDir("aov");
     const fs::path exr = dir / "a.exr";

@@ -13,8 +13,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
-
 TEST(CliRender, DefaultSceneUnderValidationWritesPngAndExr) {
     const auto dir = freshTempDir("default");
     const fs::path png = dir / "a.png", exr = dir / "a.exr";

@@ -5,8 +5,6 @@
 
 namespace {
 
-bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
-
 TEST(CliUsage, HelpListsSubcommandsExamplesAndExitCodes) {
     const RunResult r = runPbrender("--help");
     EXPECT_EQ(r.exitCode, 0);

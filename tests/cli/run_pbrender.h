@@ -51,3 +51,13 @@ inline std::filesystem::path freshTempDir(const std::string& name) {
     std::filesystem::create_directories(dir);
     return dir;
 }
+
+inline bool contains(const std::string& text, const std::string& part) {
+    return text.find(part) != std::string::npos;
+}
+
+// Writes `text` to `file` (binary, replacing it) and returns the path.
+inline std::filesystem::path writeText(const std::filesystem::path& file, const std::string& text) {
+    std::ofstream(file, std::ios::binary) << text;
+    return file;
+}

@@ -20,9 +20,6 @@ using testutil::flat;
 using testutil::pattern;
 using testutil::ScratchDir;
 
-bool contains(const std::string& s, const std::string& part) {
-    return s.find(part) != std::string::npos;
-}
 std::string q(const fs::path& p) {
     return "'" + p.string() + "'";
 }
