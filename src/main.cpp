@@ -1,8 +1,10 @@
 // pbrender's entry point: parses the command line and maps exceptions to exit codes.
 #include "cli/app.h"
 #include "core/huge_pages.h"
+#include "core/interrupt.h"
 
 int main(int argc, char** argv) {
     pbr::reexecWithHugePages(argc, argv);
+    pbr::installInterruptHandling();
     return pbr::cli::runApp(argc, argv);
 }

@@ -28,7 +28,8 @@ constexpr const char* kFooter = R"(Examples:
   pbrender cache list
 
 Exit codes: 0 success, 1 a render or comparison failed, 2 bad usage or bad input,
-3 compare passed but over a --warn-* threshold.
+3 compare passed but over a --warn-* threshold, 130/143/129 interrupted by SIGINT/SIGTERM/SIGHUP
+(finished outputs stay; unfinished ones leave no file).
 Messages go to stderr; stdout carries only machine-readable output (--json, --dump-scene, info,
 cache list). Errors name where a value came from: FILE:/json/pointer, --set N, or the flag.
 Environment: PBRENDER_ASSET_ROOT, PBRENDER_SEARCH_PATH, PBRENDER_CACHE_MAX_SIZE, XDG_CACHE_HOME.

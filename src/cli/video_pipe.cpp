@@ -79,7 +79,16 @@ VideoPipe::VideoPipe(const std::filesystem::path& output, int width, int height,
     posix_spawn_file_actions_init(&actions);
     posix_spawn_file_actions_adddup2(&actions, fds[0], STDIN_FILENO);
     posix_spawn_file_actions_addclose(&actions, fds[1]);
-    const int rc = posix_spawn(&pid_, exe.c_str(), &actions, nullptr, argv.data(), environ);
+    posix_spawnattr_t attributes;
+    posix_spawnattr_init(&attributes);
+    resetSignalsForChild(attributes);
+    tempOnInterrupt_ = std::make_unique<InterruptibleTemporary>(temp_);
+    int rc = 0;
+    ffmpegOnInterrupt_ = std::make_unique<InterruptibleChild>([&] {
+        rc = posix_spawn(&pid_, exe.c_str(), &actions, &attributes, argv.data(), environ);
+        return rc == 0 ? pid_ : pid_t(-1);
+    });
+    posix_spawnattr_destroy(&attributes);
     posix_spawn_file_actions_destroy(&actions);
     ::close(fds[0]);
     if (rc != 0) {
@@ -122,10 +131,11 @@ void VideoPipe::finish() {
     int status = 0;
     ::waitpid(pid_, &status, 0);
     pid_ = -1;
+    ffmpegOnInterrupt_.reset();
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
         throw RenderError("ffmpeg failed to encode " + output_.string() + " (exit status " +
                           std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ")");
-    std::filesystem::rename(temp_, output_);
+    tempOnInterrupt_->renameTo(output_);
 }
 
 std::vector<uint8_t> displayRgb8(const Image& linear, const DisplayOptions& display) {

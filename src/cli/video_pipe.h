@@ -7,8 +7,10 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <vector>
 
+#include "core/interrupt.h"
 #include "image/image.h"
 #include "image/image_io.h"
 
@@ -37,6 +39,8 @@ class VideoPipe {
     int width_ = 0, height_ = 0;
     int fd_ = -1;
     pid_t pid_ = -1;
+    std::unique_ptr<InterruptibleTemporary> tempOnInterrupt_;  // removed if pbrender is interrupted
+    std::unique_ptr<InterruptibleChild> ffmpegOnInterrupt_;    // killed if pbrender is interrupted
 };
 
 // 8-bit sRGB RGB of a linear frame after exposure and tone mapping (what the PNG shows over black).

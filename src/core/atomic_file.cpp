@@ -1,6 +1,9 @@
 #include "core/atomic_file.h"
 
+#include <limits.h>
 #include <unistd.h>
+
+#include <algorithm>
 
 #include <atomic>
 #include <cerrno>
@@ -9,6 +12,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "core/interrupt.h"
 
 namespace fs = std::filesystem;
 
@@ -16,11 +20,23 @@ namespace pbr {
 namespace {
 
 // A unique sibling name that keeps the extension, so extension-driven writers still work.
+// The stem is shortened where needed, so that a target name near the file-name limit still has a
+// temporary name within it.
 fs::path temporarySibling(const fs::path& target) {
     static std::atomic<unsigned> counter{0};
-    std::string stem = "." + target.stem().string() + ".tmp" + std::to_string(::getpid()) + "-" +
-                       std::to_string(counter++);
-    return target.parent_path() / (stem + target.extension().string());
+    const std::string suffix = ".tmp" + std::to_string(::getpid()) + "-" + std::to_string(counter++) +
+                               target.extension().string();
+    std::string stem = target.stem().string();
+    stem.resize(std::min(stem.size(), size_t(NAME_MAX) - 1 - suffix.size()));
+    return target.parent_path() / ("." + stem + suffix);
+}
+
+// Library messages (libpng, OpenEXR) name the file they were given: the temporary one.
+std::string withTargetName(std::string message, const fs::path& temp, const fs::path& target) {
+    const std::string tempName = temp.filename().string(), targetName = target.filename().string();
+    for (size_t at = message.find(tempName); at != std::string::npos; at = message.find(tempName, at))
+        message.replace(at, tempName.size(), targetName);
+    return message;
 }
 
 fs::path folderOf(const fs::path& target) {
@@ -42,11 +58,22 @@ void writeAtomically(const fs::path& requested, const std::function<void(const f
     const fs::path target = resolvedTarget(requested);
     createOutputFolder(target);
     const fs::path temp = temporarySibling(target);
+    InterruptibleTemporary registered(temp);
     try {
         write(temp);
-        std::error_code ec;
-        fs::rename(temp, target, ec);
-        if (ec) throw InputError(target.string(), "cannot write output: " + ec.message());
+        try {
+            registered.renameTo(target);
+        } catch (const fs::filesystem_error& e) {
+            throw InputError(target.string(), "cannot write output: " + e.code().message());
+        }
+    } catch (const InputError& e) {
+        std::error_code ignored;
+        fs::remove(temp, ignored);
+        throw InputError(withTargetName(e.what(), temp, target));
+    } catch (const RenderError& e) {
+        std::error_code ignored;
+        fs::remove(temp, ignored);
+        throw RenderError(withTargetName(e.what(), temp, target));
     } catch (...) {
         std::error_code ignored;
         fs::remove(temp, ignored);
@@ -55,6 +82,10 @@ void writeAtomically(const fs::path& requested, const std::function<void(const f
 }
 
 void checkWritable(const fs::path& target) {
+    if (const size_t length = target.filename().string().size(); length > NAME_MAX)
+        throw InputError(target.string(), "output file name is " + std::to_string(length) +
+                                              " bytes long; file systems allow at most " +
+                                              std::to_string(NAME_MAX));
     std::error_code ec;
     if (fs::is_directory(target, ec))
         throw InputError(target.string(), "output path is a folder, expected a file name");

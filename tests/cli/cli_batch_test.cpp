@@ -1,8 +1,12 @@
 // Batch rendering through the executable: frame patterns, --frame vs --frames, shards, resume,
 // several scenes, video, stats. Tiny images (32², no MSAA, no IBL) keep it fast.
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <chrono>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -242,3 +246,39 @@ TEST(CliBatch, VideoWithoutFfmpegIsAClearError) {
 }
 
 }  // namespace
+
+// SIGTERM in the middle of a batch: exit code 143, the frames already written stay whole, and no
+// temporary file is left beside them.
+TEST(CliBatch, SigtermMidBatchKeepsFinishedFramesAndLeavesNoTemporaryFiles) {
+    const auto dir = freshTempDir("batch_sigterm");
+    std::string scene = kScene;
+    scene.replace(scene.find("\"frames\": 6"), 11, "\"frames\": 5000");
+    const auto scenePath = writeScene(dir, "long.json", scene.c_str());
+    const std::string exe = pbrenderExe(), err = (dir / "stderr.txt").string();
+    const pid_t child = ::fork();
+    if (child == 0) {
+        std::freopen(err.c_str(), "w", stderr);
+        ::execl(exe.c_str(), exe.c_str(), "render", scenePath.c_str(), "-o",
+                (dir / "frames" / "f_####.png").c_str(), static_cast<char*>(nullptr));
+        ::_exit(127);
+    }
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+    while (!fs::exists(frameName(dir / "frames", "f", 2, ".png")) &&
+           std::chrono::steady_clock::now() < deadline)
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    ::kill(child, SIGTERM);
+    int status = 0;
+    ::waitpid(child, &status, 0);
+    ASSERT_TRUE(WIFEXITED(status)) << "killed by signal " << WTERMSIG(status);
+    EXPECT_EQ(WEXITSTATUS(status), 143) << readFile(err);
+    EXPECT_TRUE(contains(readFile(err), "interrupted by SIGTERM")) << readFile(err);
+    int frames = 0;
+    for (const auto& entry : fs::directory_iterator(dir / "frames")) {
+        const std::string name = entry.path().filename();
+        EXPECT_NE(name[0], '.') << "temporary file left: " << name;
+        EXPECT_EQ(pbr::readImageRaw(entry.path()).width, 32) << name;  // whole, readable frames
+        ++frames;
+    }
+    EXPECT_GE(frames, 3);
+    EXPECT_LT(frames, 5000);
+}

@@ -116,3 +116,36 @@ TEST(AtomicFile, WriteCreatesMissingFolders) {
 }
 
 }  // namespace
+
+// A name near the 255-byte limit still gets a temporary name within it (it used to fail after the
+// render with "File name too long" naming the temporary file); a name over it is refused up front.
+TEST(AtomicFile, NamesNearTheFileNameLimitAreWrittenAndLongerOnesRefused) {
+    const fs::path dir = freshDir("long");
+    const fs::path longest = dir / (std::string(251, 'a') + ".png");  // 255 bytes
+    pbr::checkWritable(longest);
+    pbr::writeAtomically(longest, [&](const fs::path& temp) {
+        EXPECT_LE(temp.filename().string().size(), 255u);
+        std::ofstream(temp) << "x";
+    });
+    EXPECT_EQ(slurp(longest), "x");
+    const fs::path tooLong = dir / (std::string(252, 'a') + ".png");
+    try {
+        pbr::checkWritable(tooLong);
+        FAIL() << "a 256-byte name was accepted";
+    } catch (const pbr::InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("256 bytes long"), std::string::npos) << e.what();
+    }
+}
+
+// Errors from the writer name the output the user asked for, not the hidden temporary file.
+TEST(AtomicFile, WriteErrorsNameTheTargetNotTheTemporary) {
+    const fs::path target = freshDir("msg") / "out.exr";
+    try {
+        pbr::writeAtomically(target, [](const fs::path& temp) {
+            throw pbr::RenderError("cannot write \"" + temp.filename().string() + "\": File too large");
+        });
+        FAIL() << "no error";
+    } catch (const pbr::RenderError& e) {
+        EXPECT_EQ(std::string(e.what()), "cannot write \"out.exr\": File too large");
+    }
+}
