@@ -18,6 +18,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/log.h"
+#include "core/private_files.h"
 
 namespace fs = std::filesystem;
 
@@ -264,10 +265,27 @@ fs::path IblCache::entryPath(const std::string& key) const {
     return dir_ / (key + ".pbribl");
 }
 
+bool IblCache::isPrivate() const {
+    const std::optional<std::string> problem = privateFolderProblem(dir_);
+    if (problem && !warnedNotPrivate_) {
+        warnedNotPrivate_ = true;
+        log::warn(dir_.string() + ": IBL cache folder not used: " + *problem +
+                  " (anyone who can write it could forge entries); the IBL is computed without "
+                  "caching. Use a folder of your own (--cache-dir, XDG_CACHE_HOME) with mode 0700");
+    }
+    return !problem;
+}
+
 std::optional<IblData> IblCache::load(const std::string& key) const {
     const fs::path file = entryPath(key);
     std::error_code ec;
-    if (!fs::is_regular_file(file, ec)) return std::nullopt;
+    if (!fs::exists(fs::symlink_status(file, ec)) || !isPrivate()) return std::nullopt;
+    if (const std::optional<std::string> problem = privateFileProblem(file)) {
+        fs::remove(file, ec);  // the folder is ours, so the odd entry may go
+        log::warn(file.string() + ": IBL cache entry not used: " + *problem +
+                  "; removed it, the IBL will be recomputed");
+        return std::nullopt;
+    }
     try {
         IblData data = readEntry(file, key);
         fs::last_write_time(file, fs::file_time_type::clock::now(),
@@ -298,9 +316,12 @@ void IblCache::store(const std::string& key, const IblData& data) const {
         for (const auto& level : cube->levels) hashes.push_back(levelHash(level));
     const std::uint64_t sum = entryChecksum(header, hashes);
     try {
+        std::string error;
+        if (!createPrivateFolder(dir_, error))
+            throw std::runtime_error("cannot create the folder: " + error);
+        if (!isPrivate()) return;
         std::error_code ec;
-        fs::create_directories(dir_, ec);
-        if (ec) throw std::runtime_error("cannot create the folder: " + ec.message());
+        if (fs::is_symlink(file, ec)) fs::remove(file, ec);  // replaced, never written through
         writeAtomically(file, [&](const fs::path& temp) {
             std::ofstream out(temp, std::ios::binary | std::ios::trunc);
             if (!out) throw std::runtime_error(std::strerror(errno));

@@ -51,11 +51,15 @@ class IblCache {
     std::filesystem::path entryPath(const std::string& key) const;
 
     // nullopt on a miss. An entry that is truncated, corrupt, of another format version or stored
-    // under another key gives one log::warn naming the file, is deleted, and is a miss.
+    // under another key gives one log::warn naming the file, is deleted, and is a miss. So is an
+    // entry that is a symbolic link, belongs to another user or is writable by others. A folder
+    // that is not private (another owner, group- or world-writable) is not used at all: one
+    // warning, and every load misses and every store is skipped.
     std::optional<IblData> load(const std::string& key) const;
 
-    // Writes the entry atomically (core/atomic_file.h). Failing to write (read-only folder, full
-    // disk) is a log::warn, not an error: the render goes on without caching.
+    // Writes the entry atomically (core/atomic_file.h), creating the folder with mode 0700.
+    // Failing to write (read-only folder, full disk) is a log::warn, not an error: the render
+    // goes on without caching.
     void store(const std::string& key, const IblData& data) const;
 
     // Managing the folder (ibl_cache_folder.cpp, `pbrender cache`). Only files named like
@@ -77,7 +81,12 @@ class IblCache {
     static std::uintmax_t sizeLimit();
 
   private:
+    // Whether the folder exists and is private (core/private_files.h); the first time it is not,
+    // one warning says why the cache is not used.
+    bool isPrivate() const;
+
     std::filesystem::path dir_;
+    mutable bool warnedNotPrivate_ = false;
 };
 
 }  // namespace pbr

@@ -3,6 +3,7 @@
 #include "environment/ibl_cache.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -278,6 +279,83 @@ TEST(IblCache, StoreIntoAnUnwritableFolderOnlyWarns) {
     EXPECT_NE(err.find("cannot write IBL cache entry"), std::string::npos) << err;
     EXPECT_EQ(std::distance(fs::directory_iterator(tmp.path / "blocked"), {}), 1)
         << "the temporary file is removed";
+}
+
+// Loads kKey from `cache` and returns stderr; `loaded` says whether it was a hit.
+std::string loadCapturingStderr(const IblCache& cache, bool& loaded) {
+    ::testing::internal::CaptureStderr();
+    loaded = cache.load(kKey).has_value();
+    return ::testing::internal::GetCapturedStderr();
+}
+
+// A cache others can write could hold a forged entry with a valid checksum (the red
+// render that reported "cache hit"): such a folder is not used at all, however valid its entries.
+TEST(IblCache, AFolderWritableByOthersIsNotUsed) {
+    test::TempFolder tmp;
+    const fs::path dir = tmp.path / "shared";
+    IblCache(dir).store(kKey, sampleData(4));
+    fs::permissions(dir, fs::perms::all);  // 0777, as a shared temporary folder would be
+    const IblCache cache(dir);
+    bool loaded = true;
+    const std::string err = loadCapturingStderr(cache, loaded);
+    EXPECT_FALSE(loaded) << "a valid entry in a world-writable folder was used";
+    EXPECT_NE(err.find("warning: " + dir.string() + ": IBL cache folder not used: writable by other users"),
+              std::string::npos)
+        << err;
+    fs::remove(cache.entryPath(kKey));
+    ::testing::internal::CaptureStderr();
+    cache.store(kKey, sampleData(4));
+    EXPECT_EQ(::testing::internal::GetCapturedStderr(), "") << "warned once per cache";
+    EXPECT_FALSE(fs::exists(cache.entryPath(kKey))) << "nothing is stored there either";
+
+    fs::permissions(dir, fs::perms::owner_all);
+    const IblCache privateAgain(dir);
+    privateAgain.store(kKey, sampleData(4));
+    EXPECT_TRUE(privateAgain.load(kKey).has_value());
+}
+
+TEST(IblCache, AFolderOfAnotherUserIsNotUsed) {
+    if (::geteuid() != 0) GTEST_SKIP() << "needs root to give a folder to another user";
+    test::TempFolder tmp;
+    const fs::path dir = tmp.path / "theirs";
+    IblCache(dir).store(kKey, sampleData(4));
+    ASSERT_EQ(::chown(dir.c_str(), 65534, 65534), 0);
+    bool loaded = true;
+    const std::string err = loadCapturingStderr(IblCache(dir), loaded);
+    EXPECT_FALSE(loaded);
+    EXPECT_NE(err.find("owned by user 65534, not by this user"), std::string::npos) << err;
+}
+
+// Entries must be this user's regular files: a link (to a valid entry elsewhere) or an entry
+// others may write is removed and recomputed.
+TEST(IblCache, AnEntryThatIsALinkOrWritableByOthersIsRejected) {
+    test::TempFolder tmp;
+    const IblCache elsewhere(tmp.path / "elsewhere");
+    elsewhere.store(kKey, sampleData(4));
+    const IblCache cache(tmp.path / "cache");
+    cache.store(kOtherKey, sampleData(4));  // creates the folder
+    fs::create_symlink(elsewhere.entryPath(kKey), cache.entryPath(kKey));
+    bool loaded = true;
+    std::string err = loadCapturingStderr(cache, loaded);
+    EXPECT_FALSE(loaded);
+    EXPECT_NE(err.find(cache.entryPath(kKey).string() + ": IBL cache entry not used: a symbolic link"),
+              std::string::npos)
+        << err;
+    EXPECT_FALSE(fs::exists(fs::symlink_status(cache.entryPath(kKey)))) << "the link is removed";
+    EXPECT_TRUE(fs::exists(elsewhere.entryPath(kKey))) << "its target is untouched";
+
+    cache.store(kKey, sampleData(4));
+    fs::permissions(cache.entryPath(kKey), fs::perms::others_write, fs::perm_options::add);
+    err = loadCapturingStderr(cache, loaded);
+    EXPECT_FALSE(loaded);
+    EXPECT_NE(err.find("IBL cache entry not used: writable by other users"), std::string::npos) << err;
+}
+
+TEST(IblCache, StoreCreatesTheFolderForItsOwnerOnly) {
+    test::TempFolder tmp;
+    const IblCache cache(tmp.path / "new");
+    cache.store(kKey, sampleData(4));
+    EXPECT_EQ(fs::status(tmp.path / "new").permissions() & fs::perms::all, fs::perms::owner_all);
 }
 
 TEST(IblCache, InconsistentDataIsABug) {
