@@ -10,9 +10,33 @@ namespace pbr::cli {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+// A scene file from a pull request must not write over arbitrary files: its own outputs stay in
+// its folder tree unless the command line says otherwise (-o is the caller's choice and is free).
+void refuseSceneOutputsOutsideItsFolder(const RenderArgs& a, const Scene& scene) {
+    if (a.allowExternalPaths || scene.sourceFile.empty()) return;
+    const fs::path sceneDir = fs::absolute(scene.sourceFile).lexically_normal().parent_path();
+    for (size_t i = 0; i < scene.outputs.size(); ++i) {
+        const fs::path inside = scene.outputs[i].lexically_relative(sceneDir);
+        if (inside.empty() || *inside.begin() == "..")
+            throw InputError(displayName(scene.sourceFile) + ":/output" +
+                                 (scene.outputs.size() > 1 ? "/" + std::to_string(i) : ""),
+                             "'" + scene.outputs[i].string() +
+                                 "' is outside the scene's folder; a scene's own outputs must stay "
+                                 "in it (use a relative path without '..', -o on the command line, "
+                                 "or --allow-external-paths)");
+    }
+}
+
+}  // namespace
+
 std::vector<fs::path> outputsFor(const RenderArgs& a, const Scene& scene, size_t sceneCount) {
     std::vector<fs::path> outputs(a.outputs.begin(), a.outputs.end());
-    if (outputs.empty()) return scene.outputs;
+    if (outputs.empty()) {
+        refuseSceneOutputsOutsideItsFolder(a, scene);
+        return scene.outputs;
+    }
     if (sceneCount > 1)
         for (const fs::path& o : outputs)
             if (o.string().find("{scene}") == std::string::npos)

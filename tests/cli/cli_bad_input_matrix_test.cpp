@@ -271,6 +271,22 @@ const std::vector<BadInput> kCases = {
          return renderGltf(d, g);
      },
      {"m.gltf", "accessor"}},
+    // A scene's own outputs stay in its folder: `../` or an absolute path could overwrite any file.
+    {"SceneOutputLeavesItsFolderWithDotDot",
+     [](const fs::path& d) {
+         fs::create_directory(d / "sub");
+         writeText(d / "sub" / "s.json", R"({"version": 1, "output": "x/../../a.png"})");
+         return "render " + q(d / "sub" / "s.json");
+     },
+     {"s.json:/output", "is outside the scene's folder", "--allow-external-paths"}},
+    {"SceneOutputIsAnAbsolutePathElsewhere",
+     [](const fs::path& d) {
+         fs::create_directory(d / "sub");
+         writeText(d / "sub" / "s.json",
+                   R"({"version": 1, "output": ["sub.png", ")" + (d / "a.png").string() + "\"]}");
+         return "render " + q(d / "sub" / "s.json");
+     },
+     {"s.json:/output/1", "is outside the scene's folder"}},
 };
 
 class BadInputMatrix : public ::testing::TestWithParam<BadInput> {};
