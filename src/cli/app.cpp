@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <new>
 #include <vector>
 
 #include "cli/command.h"
@@ -109,6 +110,10 @@ int runApp(int argc, const char* const* argv) {
     } catch (const nlohmann::json::exception& e) {  // a bug: input JSON is read by core/json_text
         std::fprintf(stderr, "error: internal error: %s\n",
                      withoutJsonExceptionPrefix(e.what()).c_str());
+        return kExitFailed;
+    } catch (const std::bad_alloc&) {
+        std::fprintf(stderr, "error: out of memory: free memory, or render a smaller frame or scene "
+                             "(docs/scene-format.md, Resource limits)\n");
         return kExitFailed;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "error: %s\n", e.what());

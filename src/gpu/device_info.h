@@ -17,6 +17,8 @@ struct DeviceInfo {
     std::string apiVersion;  // e.g. "1.3.230"
     uint32_t maxImageDimension2D = 0;
     std::vector<int> msaaSampleCounts;  // colour+depth framebuffer sample counts supported
+    uint64_t memoryHeapBytes = 0;       // the largest device-local heap (lavapipe: its one heap)
+    uint64_t maxAllocationBytes = 0;    // maxMemoryAllocationSize: the largest single allocation
     bool usable = true;                 // has a graphics+compute queue and Vulkan 1.2
     std::string rejectReason;           // why not usable
 };

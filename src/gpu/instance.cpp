@@ -48,12 +48,19 @@ vk::raii::Instance createInstance(const vk::raii::Context& context, bool validat
                               ": install it with 'apt-get install vulkan-validationlayers'");
         layers.push_back(kValidationLayer);
         extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
+        extensions.push_back(VK_EXT_VALIDATION_FEATURES_EXTENSION_NAME);
     }
+    // Synchronization validation too: missing or wrong barriers (read-after-write hazards between
+    // passes, copies and the host) are reported like any other validation message.
+    const vk::ValidationFeatureEnableEXT syncValidation = vk::ValidationFeatureEnableEXT::eSynchronizationValidation;
+    const vk::ValidationFeaturesEXT features{.pNext = messenger,
+                                             .enabledValidationFeatureCount = 1,
+                                             .pEnabledValidationFeatures = &syncValidation};
     const vk::ApplicationInfo app{.pApplicationName = "pbrender",
                                   .applicationVersion = 1,
                                   .pEngineName = "pbrender",
                                   .apiVersion = VK_API_VERSION_1_3};
-    const vk::InstanceCreateInfo info{.pNext = messenger,
+    const vk::InstanceCreateInfo info{.pNext = validate ? static_cast<const void*>(&features) : messenger,
                                       .pApplicationInfo = &app,
                                       .enabledLayerCount = uint32_t(layers.size()),
                                       .ppEnabledLayerNames = layers.data(),
@@ -87,7 +94,7 @@ int findQueueFamily(const vk::raii::PhysicalDevice& device) {
 }
 
 DeviceInfo describe(const vk::raii::PhysicalDevice& device, uint32_t index) {
-    const auto chain = device.getProperties2<vk::PhysicalDeviceProperties2,
+    const auto chain = device.getProperties2<vk::PhysicalDeviceProperties2, vk::PhysicalDeviceVulkan11Properties,
                                              vk::PhysicalDeviceVulkan12Properties>();
     const auto& props = chain.get<vk::PhysicalDeviceProperties2>().properties;
     const auto& props12 = chain.get<vk::PhysicalDeviceVulkan12Properties>();
@@ -99,6 +106,11 @@ DeviceInfo describe(const vk::raii::PhysicalDevice& device, uint32_t index) {
     info.driverInfo = props12.driverInfo.data();
     info.apiVersion = versionString(props.apiVersion);
     info.maxImageDimension2D = props.limits.maxImageDimension2D;
+    info.maxAllocationBytes = chain.get<vk::PhysicalDeviceVulkan11Properties>().maxMemoryAllocationSize;
+    const vk::PhysicalDeviceMemoryProperties memory = device.getMemoryProperties();
+    for (uint32_t h = 0; h < memory.memoryHeapCount; ++h)
+        if (memory.memoryHeaps[h].flags & vk::MemoryHeapFlagBits::eDeviceLocal)
+            info.memoryHeapBytes = std::max<uint64_t>(info.memoryHeapBytes, memory.memoryHeaps[h].size);
     const vk::SampleCountFlags counts =
         props.limits.framebufferColorSampleCounts & props.limits.framebufferDepthSampleCounts;
     for (int n : {1, 2, 4, 8, 16})

@@ -23,4 +23,14 @@ FrameTargets::FrameTargets(const gpu::Context& ctx, vk::Extent2D size, vk::Sampl
                                           .usage = Usage::eColorAttachment | Usage::eTransferSrc});
 }
 
+FrameMemory frameMemory(vk::Extent2D extent, int samples, int readbackSlots) {
+    constexpr uint64_t kColorTexel = 16, kDepthTexel = 4;  // kColorFormat, kDepthFormat
+    const uint64_t pixels = uint64_t(extent.width) * extent.height;
+    FrameMemory m;
+    m.largestAllocation = pixels * kColorTexel * uint64_t(samples);
+    m.total = m.largestAllocation + pixels * kDepthTexel * uint64_t(samples) +
+              (samples > 1 ? pixels * kColorTexel : 0) + pixels * kColorTexel * uint64_t(readbackSlots);
+    return m;
+}
+
 }  // namespace pbr

@@ -19,4 +19,12 @@ struct FrameTargets {
     const gpu::Image& result() const { return samples == vk::SampleCountFlagBits::e1 ? color : resolved; }
 };
 
+// Device memory the targets of `extent` at `samples` and `readbackSlots` readback buffers take:
+// checked against the device before anything is allocated, so an absurd size is a clear error.
+struct FrameMemory {
+    uint64_t largestAllocation = 0;  // the multisampled colour target
+    uint64_t total = 0;
+};
+FrameMemory frameMemory(vk::Extent2D extent, int samples, int readbackSlots);
+
 }  // namespace pbr

@@ -11,6 +11,7 @@
 #include "environment/ibl_cache.h"
 #include "render/environment_gpu.h"
 #include "render/forward_pass.h"
+#include "gpu/vulkan_error.h"
 #include "render/frame_targets.h"
 #include "render/gpu_scene.h"
 #include "render/pipelines.h"
@@ -124,10 +125,29 @@ shader::FrameUniforms frameUniforms(const LoadedScene& loaded, const CameraMatri
 }  // namespace
 
 Renderer::Renderer(const GpuOptions& options, const std::filesystem::path& iblCacheDir)
-    : impl_(std::make_unique<Impl>(options, iblCacheDir)) {}
+    : impl_(gpu::withVulkanErrorsExplained([&] { return std::make_unique<Impl>(options, iblCacheDir); })) {}
 Renderer::~Renderer() = default;
 
 const DeviceInfo& Renderer::device() const { return impl_->ctx.info(); }
+
+namespace {
+
+// The size the targets are created at: the frame, or one supersampled tile with its margin (every
+// tile renders at the size of a full one; edge tiles see past the frame and are cropped).
+vk::Extent2D targetExtent(const RenderSettings& r) {
+    if (r.supersample <= 1) return {uint32_t(r.width), uint32_t(r.height)};
+    const int margin = kSupersampleMargin;
+    return {uint32_t((std::min(kSupersampleTileSize, r.width) + 2 * margin) * r.supersample),
+            uint32_t((std::min(kSupersampleTileSize, r.height) + 2 * margin) * r.supersample)};
+}
+
+std::string gib(uint64_t bytes) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.1f GiB", double(bytes) / double(1ull << 30));
+    return text;
+}
+
+}  // namespace
 
 void Renderer::checkSupported(const RenderSettings& settings) const {
     const DeviceInfo& info = device();
@@ -142,6 +162,17 @@ void Renderer::checkSupported(const RenderSettings& settings) const {
     if (uint32_t(settings.width) > limit || uint32_t(settings.height) > limit)
         throw InputError("render.width/height", std::to_string(settings.width) + "x" + std::to_string(settings.height) +
                                                     " exceeds the device limit of " + std::to_string(limit));
+    const FrameMemory needed = frameMemory(targetExtent(settings), settings.msaa, kSlots);
+    const bool tooLarge = (info.maxAllocationBytes && needed.largestAllocation > info.maxAllocationBytes) ||
+                          (info.memoryHeapBytes && needed.total > info.memoryHeapBytes);
+    if (tooLarge)
+        throw InputError("render.width/height",
+                         std::to_string(settings.width) + "x" + std::to_string(settings.height) + " at " +
+                             std::to_string(settings.msaa) + "x MSAA needs " + gib(needed.total) +
+                             " of render targets (the colour target alone " + gib(needed.largestAllocation) +
+                             "); " + info.name + " has " + gib(info.memoryHeapBytes) + " of memory and allocates at most " +
+                             gib(info.maxAllocationBytes) +
+                             " at once: use a smaller size or --msaa 1, or render.supersample (renders in tiles)");
 }
 
 void Renderer::Impl::prepareEnvironment(const LoadedScene& loaded, RenderStats& stats) {
@@ -326,7 +357,7 @@ const float* Renderer::Impl::renderWhole(const LoadedScene& loaded, const Pipeli
                                          int lightCount, DebugView view, std::span<const Draw> draws, int slot,
                                          RenderStats& stats) {
     const RenderSettings& r = loaded.scene.render;
-    useTargets({uint32_t(r.width), uint32_t(r.height)}, vk::SampleCountFlagBits(r.msaa));
+    useTargets(targetExtent(r), vk::SampleCountFlagBits(r.msaa));
     renderView(loaded, pipes, pbr::frameUniforms(loaded, cam, *environment, lightCount), view, draws, slot, stats);
     return static_cast<const float*>(readback[size_t(slot)].mapped);
 }
@@ -336,11 +367,9 @@ const float* Renderer::Impl::renderSupersampled(const LoadedScene& loaded, const
                                                 std::span<const Draw> draws, int slot, RenderStats& stats) {
     const RenderSettings& r = loaded.scene.render;
     const int s = r.supersample, margin = kSupersampleMargin;
-    // Every tile renders at the size of a full one (edge tiles see past the frame and are cropped),
-    // so the targets are created once.
     const int tileWidth = std::min(kSupersampleTileSize, r.width) + 2 * margin;
     const int tileHeight = std::min(kSupersampleTileSize, r.height) + 2 * margin;
-    useTargets({uint32_t(tileWidth * s), uint32_t(tileHeight * s)}, vk::SampleCountFlagBits(r.msaa));
+    useTargets(targetExtent(r), vk::SampleCountFlagBits(r.msaa));  // created once for all tiles
     std::vector<float>& frame = supersampled[size_t(slot)];
     frame.resize(size_t(r.width) * r.height * 4);
     std::vector<float> filtered(size_t(tileWidth) * tileHeight * 4);
@@ -371,14 +400,15 @@ std::vector<Image> Renderer::renderViews(const LoadedScene& loaded, std::span<co
                                          RenderStats& stats) {
     checkSupported(loaded.scene.render);
     std::vector<Image> images;
-    impl_->renderFrame(loaded, views, 0, stats, &images);
+    gpu::withVulkanErrorsExplained([&] { impl_->renderFrame(loaded, views, 0, stats, &images); });
     return images;
 }
 
 Renderer::Pixels Renderer::renderToSlot(const LoadedScene& loaded, int slot, RenderStats& stats) {
     checkSupported(loaded.scene.render);
     const DebugView view = loaded.scene.render.view;
-    return impl_->renderFrame(loaded, std::span(&view, 1), slot, stats, nullptr);
+    return gpu::withVulkanErrorsExplained(
+        [&] { return impl_->renderFrame(loaded, std::span(&view, 1), slot, stats, nullptr); });
 }
 
 Image Renderer::render(const LoadedScene& loaded, RenderStats& stats) {

@@ -13,12 +13,36 @@
 
 namespace pbr {
 
-LoadedScene loadScene(const Scene& scene, RenderStats& stats) {
+namespace {
+
+std::string mib(size_t bytes) {
+    return std::to_string((bytes + (1 << 20) - 1) >> 20) + " MiB";
+}
+
+std::string sceneName(const Scene& scene) {
+    return scene.sourceFile.empty() ? "scene" : scene.sourceFile.string();
+}
+
+size_t modelDeviceBytes(const PlacedModel& placed) {
+    if (!placed.visible) return 0;
+    size_t bytes = 0;
+    for (const ImageData& image : placed.model.images)
+        bytes += size_t(image.width) * image.height * 4 * 4 / 3;  // RGBA8 + mip chain
+    for (const Mesh& mesh : placed.model.meshes)
+        for (const Primitive& prim : mesh.primitives)
+            bytes += prim.vertices.size() * sizeof(Vertex) + prim.indices.size() * sizeof(uint32_t);
+    return bytes;
+}
+
+}  // namespace
+
+LoadedScene loadScene(const Scene& scene, RenderStats& stats, size_t memoryCeiling) {
     StageTimer timer(stats, "load");
     static std::atomic<uint64_t> nextContentId{1};
     LoadedScene loaded;
     loaded.scene = scene;
     loaded.contentId = nextContentId++;
+    size_t deviceBytes = 0;
     for (const ModelDesc& desc : scene.models) {
         PlacedModel placed;
         placed.visible = desc.visible;
@@ -26,31 +50,32 @@ LoadedScene loadScene(const Scene& scene, RenderStats& stats) {
         for (const std::string& warning : placed.model.warnings) log::warn(warning);
         applyMaterialOverrides(placed.model, desc.materials, scene.sourceFile);
         placed.transform = desc.transform.toMatrix();
+        // Checked model by model, so that a scene of a thousand models stops at the one that
+        // crosses the ceiling instead of loading them all first.
+        deviceBytes += modelDeviceBytes(placed);
+        if (deviceBytes > memoryCeiling)
+            throw InputError(sceneName(scene) + ":/models/" + std::to_string(loaded.models.size()),
+                             "with this model (of " + std::to_string(scene.models.size()) +
+                                 ") the scene needs " + mib(deviceBytes) +
+                                 " of texture and geometry memory, above the ceiling of " +
+                                 mib(memoryCeiling) +
+                                 " (docs/scene-format.md, Resource limits): use smaller textures or fewer models");
         loaded.models.push_back(std::move(placed));
     }
-    checkSceneMemory(loaded, kSceneMemoryCeiling);
     return loaded;
 }
 
 void checkSceneMemory(const LoadedScene& scene, size_t ceiling) {
     const size_t bytes = sceneDeviceBytes(scene);
     if (bytes <= ceiling) return;
-    auto mib = [](size_t b) { return std::to_string((b + (1 << 20) - 1) >> 20) + " MiB"; };
-    throw InputError(scene.scene.sourceFile.empty() ? "scene" : scene.scene.sourceFile.string(),
+    throw InputError(sceneName(scene.scene),
                      "the scene needs " + mib(bytes) + " of texture and geometry memory, above the ceiling of " +
                          mib(ceiling) + " (docs/scene-format.md, Resource limits): use smaller textures or fewer models");
 }
 
 size_t sceneDeviceBytes(const LoadedScene& scene) {
     size_t bytes = 0;
-    for (const PlacedModel& placed : scene.models) {
-        if (!placed.visible) continue;
-        for (const ImageData& image : placed.model.images)
-            bytes += size_t(image.width) * image.height * 4 * 4 / 3;  // RGBA8 + mip chain
-        for (const Mesh& mesh : placed.model.meshes)
-            for (const Primitive& prim : mesh.primitives)
-                bytes += prim.vertices.size() * sizeof(Vertex) + prim.indices.size() * sizeof(uint32_t);
-    }
+    for (const PlacedModel& placed : scene.models) bytes += modelDeviceBytes(placed);
     return bytes;
 }
 

@@ -44,9 +44,10 @@ size_t sceneDeviceBytes(const LoadedScene& scene);
 // Throws InputError naming the scene file when sceneDeviceBytes(scene) > ceiling.
 void checkSceneMemory(const LoadedScene& scene, size_t ceiling);
 
-// Loads every model (glTF file or builtin) and applies material overrides.
-// Throws InputError for bad files and for scenes above kSceneMemoryCeiling.
-LoadedScene loadScene(const Scene& scene, RenderStats& stats);
+// Loads every model (glTF file or builtin) and applies material overrides. Throws InputError for
+// bad files and, naming the model (/models/N), as soon as the models loaded so far need more
+// than `memoryCeiling` bytes on the device.
+LoadedScene loadScene(const Scene& scene, RenderStats& stats, size_t memoryCeiling = kSceneMemoryCeiling);
 
 // World-space bounds of the visible models; false if there is no geometry.
 bool sceneBounds(const LoadedScene& scene, glm::vec3& lo, glm::vec3& hi);

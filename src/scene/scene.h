@@ -181,6 +181,14 @@ struct RenderSettings {
     bool horizonOcclusion = true;       // normal-mapped reflections below the geometric horizon
 };
 
+// The work of one frame in shaded samples: pixels × supersample² × (importance IBL: samples).
+// Frames above kMaxShadedSamplesPerFrame are refused (16 Gi: hours per frame on lavapipe).
+inline uint64_t shadedSamplesPerFrame(const RenderSettings& r) {
+    return uint64_t(r.width) * uint64_t(r.height) * uint64_t(r.supersample * r.supersample) *
+           uint64_t(r.ibl == IblMode::Importance ? r.iblSamples : 1);
+}
+inline constexpr uint64_t kMaxShadedSamplesPerFrame = uint64_t(16) << 30;
+
 // Sets every setting a quality preset decides (docs/shading.md): draft, default, final, thesis.
 void applyQualityPreset(RenderSettings& settings, Quality quality);
 

@@ -134,6 +134,13 @@ void parseRender(ParseContext& ctx, const json& v, const std::string& ptr, Rende
     r.integer("prefilterSamples", s.prefilterSamples, 1, 65536);
     r.boolean("iblDiffuse", s.iblDiffuse);
     r.integer("supersample", s.supersample, 1, 4);
+    if (const uint64_t shaded = shadedSamplesPerFrame(s); shaded > kMaxShadedSamplesPerFrame)
+        d.error(r.get("samples") ? r.at("samples") : ptr,
+                std::to_string(shaded >> 30) + " Gi shaded samples per frame (" + std::to_string(s.width) + "x" +
+                    std::to_string(s.height) + " pixels x supersample " + std::to_string(s.supersample) + "² x " +
+                    std::to_string(s.ibl == IblMode::Importance ? s.iblSamples : 1) +
+                    " IBL samples), above the ceiling of 16 Gi (hours per frame on a CPU device): lower "
+                    "samples, supersample or the size");
     r.enumeration("filter", s.filter, pixelFilterNames(), "pixel filter");
     r.boolean("multipleScattering", s.multipleScattering);
     r.boolean("specularAntiAliasing", s.specularAntiAliasing);

@@ -271,6 +271,11 @@ const std::vector<BadInput> kCases = {
          return renderGltf(d, g);
      },
      {"m.gltf", "accessor"}},
+    // Render targets beyond the device's memory are refused before anything is allocated (this
+    // was "vk::Image::bindMemory: ErrorOutOfDeviceMemory", exit 1).
+    {"RenderTargetsBeyondDeviceMemory",
+     [](const fs::path& d) { return "render --width 16384 --height 16384 -o " + q(d / "a.png"); },
+     {"render.width/height", "16384x16384 at 4x MSAA needs 32.0 GiB of render targets"}},
     // A scene's own outputs stay in its folder: `../` or an absolute path could overwrite any file.
     {"SceneOutputLeavesItsFolderWithDotDot",
      [](const fs::path& d) {

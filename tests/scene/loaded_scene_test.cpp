@@ -106,4 +106,27 @@ TEST(LoadedScene, MemoryCeilingIsAClearError) {
     EXPECT_EQ(pbr::sceneDeviceBytes(loaded), 0u);
 }
 
+// The ceiling is checked as models load: with room for three spheres, a scene of 1000 stops at
+// models/3 (it used to load every model first: 1000 sphere grids reached 5.1 GB).
+TEST(LoadedScene, MemoryCeilingStopsAtTheModelThatCrossesIt) {
+    pbr::Scene scene;
+    scene.sourceFile = "many.json";
+    pbr::ModelDesc sphere;
+    sphere.builtin = "sphere";
+    scene.models.assign(1000, sphere);
+    pbr::Scene one = scene;
+    one.models.resize(1);
+    pbr::RenderStats stats;
+    const size_t sphereBytes = pbr::sceneDeviceBytes(pbr::loadScene(one, stats));
+    ASSERT_GT(sphereBytes, 0u);
+    try {
+        pbr::loadScene(scene, stats, sphereBytes * 3 + sphereBytes / 2);
+        FAIL() << "expected InputError";
+    } catch (const pbr::InputError& e) {
+        const std::string what = e.what();
+        EXPECT_EQ(what.rfind("many.json:/models/3: with this model (of 1000)", 0), 0u) << what;
+        EXPECT_NE(what.find("ceiling"), std::string::npos) << what;
+    }
+}
+
 }  // namespace

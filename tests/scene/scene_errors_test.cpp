@@ -46,6 +46,10 @@ const std::vector<BadScene> kBadScenes = {
     {"ambient_negative", v1(R"("ambient": -1)"), {}, ":/ambient", "must be >= 0"},
     {"ambient_word", v1(R"("ambient": "some")"), {}, ":/ambient", "expected a number >= 0 or \"auto\", got \"some\""},
     {"output_jpg", v1(R"("output": "out.jpg")"), {}, ":/output", "unsupported extension"},
+    // 16384² × 256 importance samples: 64 Gi samples, hours per frame on lavapipe.
+    {"shaded_samples_ceiling",
+     v1(R"("render": {"width": 16384, "height": 16384, "ibl": "importance", "samples": 256})"), {},
+     ":/render/samples", "64 Gi shaded samples per frame"},
     // Models.
     {"model_without_source",
      v1(R"("models": [{"visible": true}])"),
