@@ -64,6 +64,22 @@ void countThresholds(const Image& ref, const Image& cand, const std::vector<uint
         }
 }
 
+void countNonFinite(const Image& ref, const Image& cand, const std::vector<uint8_t>& mask, PixelMetrics& m) {
+    PixelMetrics::NonFinite& n = m.nonFinite;
+    for (size_t i = 0; i < ref.pixelCount(); ++i) {
+        if (!compared(mask, i)) continue;
+        for (const bool inCandidate : {false, true}) {
+            const float* p = (inCandidate ? cand : ref).pixels.data() + i * 4;
+            const float* bad = std::find_if(p, p + m.channels, [](float v) { return !std::isfinite(v); });
+            if (bad == p + m.channels) continue;
+            if (n.total() == 0)
+                n.firstX = int(i % size_t(ref.width)), n.firstY = int(i / size_t(ref.width)),
+                n.firstInCandidate = inCandidate, n.firstValue = *bad;
+            ++(inCandidate ? n.candidate : n.reference);
+        }
+    }
+}
+
 // Max / mean / RMS absolute difference via ImageBufAlgo::compare. Masked pixels are made equal
 // (the candidate takes the reference's value) and the averages rescaled to the compared count.
 void globalErrors(const Image& ref, const Image& cand, const std::vector<uint8_t>& mask,
@@ -118,6 +134,7 @@ PixelMetrics computePixelMetrics(const Image& reference, const Image& candidate,
     if (m.comparedPixels == 0) return m;
     globalErrors(reference, candidate, mask, m);
     countThresholds(reference, candidate, mask, m);
+    countNonFinite(reference, candidate, mask, m);
     return m;
 }
 

@@ -36,6 +36,17 @@ struct PixelMetrics {
     size_t overThreshold = 0;  // pixels with a channel difference > threshold
     size_t overRelative = 0;   // pixels with a relative channel difference > relativeThreshold
     size_t failing = 0;
+
+    // Compared pixels with a NaN or infinite value in a compared channel, per image, and the
+    // first one (row by row) of either. Such an image never passes (tolerance.h judge()).
+    struct NonFinite {
+        size_t reference = 0, candidate = 0;
+        int firstX = 0, firstY = 0;
+        bool firstInCandidate = false;
+        float firstValue = 0.0f;
+        size_t total() const { return reference + candidate; }
+    } nonFinite;
+
     double overThresholdFraction() const { return fraction(overThreshold); }
     double overRelativeFraction() const { return fraction(overRelative); }
     double failingFraction() const { return fraction(failing); }

@@ -231,6 +231,18 @@ Verdict judge(const Tolerance& t, const PixelMetrics& pixels, const FlipStats& f
     const bool anyOf = t.combine.value_or(Combine::AllOf) == Combine::AnyOf;
     v.pass = !anyOf;
     for (const CheckOutcome& c : v.checks) v.pass = anyOf ? (v.pass || c.pass) : (v.pass && c.pass);
+    // NaN and infinity compare as nothing (a NaN image "matches" itself with difference 0, and FLIP
+    // maps it to black), so they are a check of their own that no tolerance and no any-of waives.
+    if (const PixelMetrics::NonFinite& n = pixels.nonFinite; n.total() > 0) {
+        v.checks.push_back({"finite", false,
+                            "non-finite pixels (NaN or infinity): " + std::to_string(n.reference) +
+                                " in the reference, " + std::to_string(n.candidate) +
+                                " in the candidate; the first at (" + std::to_string(n.firstX) + ", " +
+                                std::to_string(n.firstY) + ") of the " +
+                                (n.firstInCandidate ? "candidate" : "reference") + " is " +
+                                format("%g", n.firstValue)});
+        v.pass = false;
+    }
     return v;
 }
 

@@ -60,7 +60,7 @@ Tolerance warnTolerance(const Tolerance& warn, const Tolerance& fail);
 void validateTolerance(const Tolerance& t, const std::string& where);
 
 struct CheckOutcome {
-    std::string name;  // "pixels", "flip mean", "flip p95", "flip p99"
+    std::string name;  // "pixels", "flip mean", "flip p95", "flip p99", "finite"
     bool pass = false;
     std::string detail;  // measured value against the limit, for people
 };

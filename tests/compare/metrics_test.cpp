@@ -183,6 +183,59 @@ TEST(CompareMetrics, AnyOfPassesWhenOneCheckDoes) {
     EXPECT_TRUE(r.verdict.checks[1].pass);
 }
 
+CompareResult runHdr(const Image& ref, const Image& cand, const Tolerance& t) {
+    return compareImages(makeCompareInputs(ref, cand, true), t);
+}
+
+const CheckOutcome* findCheck(const CompareResult& r, const std::string& name) {
+    for (const CheckOutcome& c : r.verdict.checks)
+        if (c.name == name) return &c;
+    return nullptr;
+}
+
+// A NaN image compared with itself used to fail saying only "max difference 0"; now the failure
+// says why, counts the pixels and names the first.
+TEST(CompareMetrics, NaNPixelsAreCountedAndFailEvenAgainstThemselves) {
+    Image img = flat(8, 8, 0.5f, 0.5f, 0.5f);
+    img.at(3, 2)[1] = std::nanf("");
+    img.at(6, 5)[0] = std::nanf("");
+    const CompareResult r = runHdr(img, img, {});
+    EXPECT_FALSE(r.pass());
+    EXPECT_EQ(r.pixels.nonFinite.reference, 2u);
+    EXPECT_EQ(r.pixels.nonFinite.candidate, 2u);
+    const CheckOutcome* finite = findCheck(r, "finite");
+    ASSERT_NE(finite, nullptr);
+    EXPECT_NE(finite->detail.find("2 in the reference, 2 in the candidate; the first at (3, 2) of the reference is nan"),
+              std::string::npos)
+        << finite->detail;
+}
+
+// An all-NaN candidate used to pass a FLIP-only tolerance (FLIP maps NaN to black); any-of cannot
+// waive the check either.
+TEST(CompareMetrics, AnAllNaNImageFailsAFlipOnlyAndAnAnyOfTolerance) {
+    const Image ref = flat(8, 8, 0.0f, 0.0f, 0.0f);
+    const Image nan = flat(8, 8, std::nanf(""), std::nanf(""), std::nanf(""), std::nanf(""));
+    Tolerance t;
+    t.flipMean = 0.5;
+    EXPECT_FALSE(runHdr(nan, nan, t).pass());
+    t.threshold = 1e9f;
+    t.combine = Combine::AnyOf;
+    const CompareResult r = runHdr(ref, nan, t);
+    EXPECT_FALSE(r.pass());
+    EXPECT_EQ(r.pixels.nonFinite.candidate, 64u);
+}
+
+TEST(CompareMetrics, AnInfinitePixelIsAFailureNotAnInternalError) {
+    const Image ref = flat(8, 8, 1.0f, 1.0f, 1.0f);
+    Image cand = ref;
+    cand.at(1, 1)[2] = INFINITY;
+    CompareResult r;
+    ASSERT_NO_THROW(r = runHdr(ref, cand, {}));
+    EXPECT_FALSE(r.pass());
+    ASSERT_NE(findCheck(r, "finite"), nullptr);
+    EXPECT_NE(findCheck(r, "finite")->detail.find("of the candidate is inf"), std::string::npos);
+}
+
 TEST(CompareMetrics, SizeMismatchInMemoryNamesBothSizes) {
     try {
         makeCompareInputs(flat(8, 6, 0, 0, 0), flat(8, 5, 0, 0, 0), false);
