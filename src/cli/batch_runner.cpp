@@ -31,7 +31,6 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-
 // Frames allocate several 512²-and-up float images each; glibc would mmap and unmap each one,
 // paying page faults and zeroing every frame. Keeping them in the heap makes reuse free.
 void keepLargeAllocationsInTheHeap() {
@@ -175,62 +174,74 @@ void BatchRunner::runScene(const Scene& scene, double parseMs, size_t sceneCount
     Clock::time_point previousStart{};
     FrameRecord* previous = nullptr;
     int slot = 0;
-    for (size_t k = 0; k < frames.size(); ++k) {
-        const int f = frames[k];
-        const auto start = Clock::now();
-        if (previous) previous->frameMs = msBetween(previousStart, start);
-        FrameRecord& rec = records[k];
-        FrameJob job;
-        job.frame = f;
-        job.outputs = framePaths(patterns, f, stem);
-        job.settings = settings;
-        job.settings.display = display;
-        if (scene.animation.present) {
-            job.settings.metadata["pbrender:frame"] = std::to_string(f);
-            RenderProvenance frameProvenance = provenance;
-            frameProvenance.moreArgs.insert(frameProvenance.moreArgs.end(),
-                                            {"--frame", std::to_string(f)});
-            addProvenance(job.settings.metadata, frameProvenance);
-        }
-        if (a_.skipExisting && allExist(job.outputs)) {
-            rec.skipped = true;
-            job.skipped = true;
+    Clock::time_point drainStart;
+    try {
+        for (size_t k = 0; k < frames.size(); ++k) {
+            const int f = frames[k];
+            const auto start = Clock::now();
+            if (previous) previous->frameMs = msBetween(previousStart, start);
+            FrameRecord& rec = records[k];
+            FrameJob job;
+            job.frame = f;
+            job.outputs = framePaths(patterns, f, stem);
+            job.settings = settings;
+            job.settings.display = display;
+            if (scene.animation.present) {
+                job.settings.metadata["pbrender:frame"] = std::to_string(f);
+                RenderProvenance frameProvenance = provenance;
+                frameProvenance.moreArgs.insert(frameProvenance.moreArgs.end(),
+                                                {"--frame", std::to_string(f)});
+                addProvenance(job.settings.metadata, frameProvenance);
+            }
+            if (a_.skipExisting && allExist(job.outputs)) {
+                rec.skipped = true;
+                job.skipped = true;
+                encoder.push(std::move(job));
+                previous = nullptr;
+                continue;
+            }
+            if (evaluator.animated()) {
+                StageTimer timer(rec.stages, "animate");
+                evaluator.apply(loaded, f);
+            }
+            r.checkSupported(loaded.scene.render);
+            job.settings.display = {loaded.scene.render.exposureEV, loaded.scene.render.toneMapper,
+                                    pngCompression};
+            rec.stages.add("wait", encoder.acquireSlot(slot));
+            if (plan_.aovs.empty()) {
+                job.pixels = r.renderToSlot(loaded, slot, rec.stages);
+                job.slot = slot;
+                slot = (slot + 1) % Renderer::kSlots;
+            } else {
+                std::vector<DebugView> views = {loaded.scene.render.view};
+                views.insert(views.end(), plan_.aovs.begin(), plan_.aovs.end());
+                std::vector<Image> images = r.renderViews(loaded, views, rec.stages);
+                const CameraMatrices cam = computeCamera(
+                    loaded, float(loaded.scene.render.width) / float(loaded.scene.render.height));
+                AovImage combined =
+                    combineAovs(images.front(), plan_.aovs,
+                                std::vector<Image>(images.begin() + 1, images.end()), cam);
+                job.settings.exr.channelNames = combined.names;
+                job.withAovs = std::move(combined.image);
+                job.images.push_back(std::move(images.front()));
+            }
             encoder.push(std::move(job));
-            previous = nullptr;
-            continue;
+            previous = &rec;
+            previousStart = start;
         }
-        if (evaluator.animated()) {
-            StageTimer timer(rec.stages, "animate");
-            evaluator.apply(loaded, f);
+        drainStart = Clock::now();
+        encoder.finish();
+        if (pipe) pipe->finish();
+    } catch (...) {
+        if (progress) {
+            try {
+                encoder.finish();  // the frames already handed over are written (or fail) first
+            } catch (...) {
+            }
+            progress->reportFailure();
         }
-        r.checkSupported(loaded.scene.render);
-        job.settings.display = {loaded.scene.render.exposureEV, loaded.scene.render.toneMapper,
-                                pngCompression};
-        rec.stages.add("wait", encoder.acquireSlot(slot));
-        if (plan_.aovs.empty()) {
-            job.pixels = r.renderToSlot(loaded, slot, rec.stages);
-            job.slot = slot;
-            slot = (slot + 1) % Renderer::kSlots;
-        } else {
-            std::vector<DebugView> views = {loaded.scene.render.view};
-            views.insert(views.end(), plan_.aovs.begin(), plan_.aovs.end());
-            std::vector<Image> images = r.renderViews(loaded, views, rec.stages);
-            const CameraMatrices cam = computeCamera(
-                loaded, float(loaded.scene.render.width) / float(loaded.scene.render.height));
-            AovImage combined =
-                combineAovs(images.front(), plan_.aovs,
-                            std::vector<Image>(images.begin() + 1, images.end()), cam);
-            job.settings.exr.channelNames = combined.names;
-            job.withAovs = std::move(combined.image);
-            job.images.push_back(std::move(images.front()));
-        }
-        encoder.push(std::move(job));
-        previous = &rec;
-        previousStart = start;
+        throw;
     }
-    const auto drainStart = Clock::now();
-    encoder.finish();
-    if (pipe) pipe->finish();
     if (previous) {
         previous->frameMs = msBetween(previousStart, Clock::now());
         previous->stages.add("wait", msBetween(drainStart, Clock::now()));
@@ -325,7 +336,8 @@ int runBatch(const RenderArgs& a) {
     // every frame against the models' files once they are loaded).
     std::vector<RunFile> inputs, writes;
     for (const auto& [scene, ms] : scenes) {
-        const std::vector<RunFile> in = sceneInputs(scene), out = sceneOutputFiles(a, scene, scenes.size(), 0);
+        const std::vector<RunFile> in = sceneInputs(scene),
+                                   out = sceneOutputFiles(a, scene, scenes.size(), 0);
         inputs.insert(inputs.end(), in.begin(), in.end());
         writes.insert(writes.end(), out.begin(), out.end());
     }

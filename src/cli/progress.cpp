@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 
 #include "core/log.h"
@@ -39,9 +40,30 @@ bool Progress::enabledByDefault() {
 void Progress::frameDone(int frame, bool skipped) {
     std::lock_guard lock(mutex_);
     ++done_;
-    if (!skipped) ++rendered_;
+    if (!skipped) ++rendered_, written_.push_back(frame);
     if (quiet_) return;
     if (tty_ || done_ % every_ == 0 || done_ == total_) draw(frame, skipped);
+}
+
+void Progress::reportFailure() {
+    std::lock_guard lock(mutex_);
+    if (tty_ && !quiet_) std::fputc('\n', stderr);  // below the bar
+    std::fprintf(stderr, "%s: the batch stopped after writing %zu of %d frames%s%s\n",
+                 label_.c_str(), written_.size(), total_, written_.empty() ? "" : ": ",
+                 frameRanges(written_).c_str());
+}
+
+std::string frameRanges(std::vector<int> frames) {
+    std::sort(frames.begin(), frames.end());
+    std::string text;
+    for (size_t i = 0; i < frames.size();) {
+        size_t j = i;
+        while (j + 1 < frames.size() && frames[j + 1] == frames[j] + 1) ++j;
+        text += (text.empty() ? "" : ", ") + std::to_string(frames[i]);
+        if (j > i) text += "-" + std::to_string(frames[j]);
+        i = j + 1;
+    }
+    return text;
 }
 
 void Progress::draw(int frame, bool skipped) {

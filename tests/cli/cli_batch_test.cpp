@@ -282,3 +282,29 @@ TEST(CliBatch, SigtermMidBatchKeepsFinishedFramesAndLeavesNoTemporaryFiles) {
     EXPECT_GE(frames, 3);
     EXPECT_LT(frames, 5000);
 }
+
+// A failure in the middle of a batch (here ffmpeg giving up after a few frames) names the frames
+// already written, so a rerun knows what is left.
+TEST(CliBatch, AFailedBatchNamesTheFramesItWrote) {
+    const auto dir = freshTempDir("batch_failed");
+    std::string scene = kScene;
+    scene.replace(scene.find("\"frames\": 6"), 11, "\"frames\": 40");
+    const auto scenePath = writeScene(dir, "long.json", scene.c_str());
+    const fs::path ffmpeg = writeText(dir / "ffmpeg-gives-up.sh", "#!/bin/sh\nhead -c 10000 >/dev/null\nexit 1\n");
+    fs::permissions(ffmpeg, fs::perms::owner_all);
+    const RunResult r = runPbrender("render " + q(scenePath) + " -o " + q(dir / "f_####.png") + " --video " +
+                                        q(dir / "v.mp4"),
+                                    "PBRENDER_FFMPEG=" + q(ffmpeg));
+    EXPECT_EQ(r.exitCode, 1) << r.err;
+    const size_t at = r.err.find("long.json: the batch stopped after writing ");
+    ASSERT_NE(at, std::string::npos) << r.err;
+    int written = 0, total = 0, last = -1;
+    ASSERT_EQ(std::sscanf(r.err.c_str() + at, "long.json: the batch stopped after writing %d of %d frames: 0-%d",
+                          &written, &total, &last),
+              3)
+        << r.err;
+    EXPECT_EQ(total, 40);
+    EXPECT_EQ(last, written - 1);
+    for (int f = 0; f < written; ++f) EXPECT_TRUE(fs::exists(frameName(dir, "f", f, ".png"))) << f;
+    EXPECT_FALSE(fs::exists(dir / "v.mp4"));
+}
