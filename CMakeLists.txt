@@ -11,6 +11,7 @@ endif()
 
 option(PBRENDER_WERROR "Treat compiler warnings as errors" ON)
 option(PBRENDER_TESTS "Build the test suite" ON)
+option(PBRENDER_FUZZ "Build the libFuzzer targets (clang only; tools/fuzz.sh, docs/fuzzing.md)" OFF)
 set(PBRENDER_ASSET_ROOT "${CMAKE_SOURCE_DIR}/../shared/assets" CACHE PATH
     "Default root of the shared third-party test assets (models/, environments/, references/)")
 cmake_path(NORMAL_PATH PBRENDER_ASSET_ROOT OUTPUT_VARIABLE PBRENDER_ASSET_ROOT_NORMAL)
@@ -41,6 +42,17 @@ target_compile_options(pbr_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow 
                        -Wno-missing-field-initializers
                        -Wno-restrict  # GCC 12 false positives in std::string operator+ (GCC PR 105329)
                        $<$<BOOL:${PBRENDER_WERROR}>:-Werror>)
+
+# The fuzz build instruments everything for libFuzzer, AddressSanitizer and UndefinedBehaviorSanitizer;
+# only tests/fuzz's targets are built in it (the normal test suite is not).
+if(PBRENDER_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "PBRENDER_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 include(cmake/Shaders.cmake)
 include(cmake/Modules.cmake)
@@ -85,7 +97,9 @@ target_link_libraries(pbrender PRIVATE pbr_cli pbr_warnings)
 
 include(cmake/Install.cmake)
 
-if(PBRENDER_TESTS)
+if(PBRENDER_FUZZ)
+  add_subdirectory(tests/fuzz)
+elseif(PBRENDER_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()

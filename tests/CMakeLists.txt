@@ -37,6 +37,9 @@ pbr_test_suite(anim    DEPS pbr_anim pbr_assets)
 pbr_test_suite(render  DEPS pbr_render OpenImageIO::OpenImageIO LABELS gpu)
 pbr_test_suite(cli     DEPS pbr_cli OpenImageIO::OpenImageIO LABELS gpu NEEDS_EXE)
 
+# Fuzz targets' corpora replayed through their entry points (tests/fuzz, docs/fuzzing.md): ctest -L fuzz
+add_subdirectory(fuzz)
+
 # Golden-image regression (golden/cases.json, docs/golden-tests.md): ctest -L golden
 add_subdirectory(golden)
 
