@@ -3,7 +3,7 @@
 # or those named, for a bounded time, one after the other on one core. docs/fuzzing.md.
 #   tools/fuzz.sh [--time SECONDS] [--build-only] [scene|gltf|image|compare ...]
 # Environment: FUZZ_TIME (seconds per target, default 600), FUZZ_RSS_MB (2048), FUZZ_TIMEOUT
-# (seconds per input, 10), FUZZ_JOBS (build parallelism, 2), FUZZ_OUT (findings and logs,
+# (seconds per input, 10), FUZZ_MAX_LEN (bytes per input, 65536), FUZZ_JOBS (build parallelism, 2), FUZZ_OUT (findings and logs,
 # build-fuzz/fuzz-out), PBRENDER_ASSET_ROOT (shared sample models to seed from, when present).
 # Exit status: 0 no finding, 1 a target found something (see FUZZ_OUT/TARGET/), 2 bad usage.
 set -euo pipefail
@@ -72,7 +72,7 @@ for t in "${targets[@]}"; do
   start=$(date +%s)
   rc=0
   "$build/tests/fuzz/fuzz_$t" -max_total_time="$seconds" -rss_limit_mb="${FUZZ_RSS_MB:-2048}" \
-      -timeout="${FUZZ_TIMEOUT:-10}" -artifact_prefix="$artifacts/" -print_final_stats=1 \
+      -timeout="${FUZZ_TIMEOUT:-10}" -max_len="${FUZZ_MAX_LEN:-65536}" -artifact_prefix="$artifacts/" -print_final_stats=1 \
       "${dict[@]}" "${inputs[@]}" >"$log" 2>&1 || rc=$?
   elapsed=$(($(date +%s) - start))
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)

@@ -15,7 +15,7 @@ import subprocess
 import sys
 import tempfile
 
-MAX_SEED = 256 << 10  # bytes; libFuzzer mutates small inputs far faster
+MAX_SEED = 64 << 10  # bytes; libFuzzer mutates small inputs far faster (tools/fuzz.sh: -max_len)
 
 
 def write(path, data):

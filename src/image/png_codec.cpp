@@ -2,10 +2,13 @@
 // only trivially destructible locals, and C++ objects live in the callers.
 #include <png.h>
 
+#include <algorithm>
 #include <csetjmp>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <memory>
+#include <string>
 
 #include "core/error.h"
 #include "image/codecs.h"
@@ -19,7 +22,34 @@ struct PngState {
     png_structp png = nullptr;
     png_infop info = nullptr;
     char message[256] = "";
+    png_alloc_size_t refused = 0;  // the largest allocation refused (kMaxPngAllocation)
 };
+
+// libpng allocates a chunk's claimed length before reading it: a 250-byte file whose text chunk
+// claims 1 GiB made it allocate and clear 1 GiB. None of its own buffers needs more than its 8 MB
+// chunk ceiling plus a few rows (the pixels are in our buffer), so larger requests are refused.
+constexpr png_alloc_size_t kMaxPngAllocation = 32u << 20;
+
+png_voidp pngMalloc(png_structp png, png_alloc_size_t size) {
+    if (size > kMaxPngAllocation) {
+        auto* state = static_cast<PngState*>(png_get_mem_ptr(png));
+        state->refused = std::max(state->refused, size);
+        return nullptr;
+    }
+    return std::malloc(size);
+}
+
+void pngFree(png_structp, png_voidp p) { std::free(p); }
+
+// The reason a read failed, as libpng said it; after a refused allocation libpng's last words
+// are about whatever it read next, so the claim is named instead.
+std::string readFailure(const PngState& s) {
+    if (s.refused)
+        return "a chunk claims " + std::to_string(s.refused) +
+               " bytes, more than a PNG chunk may hold (" + std::to_string(kMaxPngAllocation >> 20) +
+               " MiB); the file is damaged";
+    return s.message;
+}
 
 void onPngError(png_structp png, png_const_charp text) {
     auto* state = static_cast<PngState*>(png_get_error_ptr(png));
@@ -134,7 +164,8 @@ void checkWriteArgs(int width, int height, int channels, const fs::path& target)
 Decoded readPng(const fs::path& path, bool headerOnly) {
     File f = openFile(path, "rb", path);
     PngState s;
-    s.png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &s, onPngError, onPngWarning);
+    s.png = png_create_read_struct_2(PNG_LIBPNG_VER_STRING, &s, onPngError, onPngWarning, &s,
+                                     pngMalloc, pngFree);
     s.info = s.png ? png_create_info_struct(s.png) : nullptr;
     PBR_CHECK(s.info != nullptr, "libpng: out of memory");
     struct Destroy {
@@ -144,7 +175,7 @@ Decoded readPng(const fs::path& path, bool headerOnly) {
     png_uint_32 w = 0, h = 0;
     int channels = 0, depth = 0;
     if (!readPngHeader(s, f.get(), w, h, channels, depth))
-        throw InputError(path.string(), std::string("cannot read PNG: ") + s.message);
+        throw InputError(path.string(), "cannot read PNG: " + readFailure(s));
     Decoded out;
     out.width = int(w), out.height = int(h), out.channels = channels;
     if (headerOnly) return out;
@@ -153,7 +184,7 @@ Decoded readPng(const fs::path& path, bool headerOnly) {
     std::vector<png_bytep> rows(h);
     for (png_uint_32 y = 0; y < h; ++y) rows[y] = raw.data() + rowBytes * y;
     if (!readPngRows(s, rows.data()))
-        throw InputError(path.string(), std::string("cannot decode PNG: ") + s.message);
+        throw InputError(path.string(), "cannot decode PNG: " + readFailure(s));
     const size_t n = size_t(w) * h * size_t(channels);
     out.pixels.resize(n);
     if (depth == 16) {

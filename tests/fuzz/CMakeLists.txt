@@ -9,6 +9,9 @@ set(_fuzz_deps
 while(_fuzz_deps)
   list(POP_FRONT _fuzz_deps name dep)
   set(corpus ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
+  if(name STREQUAL "scene")
+    list(APPEND corpus ${CMAKE_SOURCE_DIR}/scenes)  # the project's scenes are seeds too
+  endif()
   if(PBRENDER_FUZZ)
     add_executable(fuzz_${name} fuzz_${name}.cpp fuzz_support.cpp)
     target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)

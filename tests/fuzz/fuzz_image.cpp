@@ -11,9 +11,9 @@
 
 namespace {
 
-// Decoding a header's claim up to kMaxImagePixels (16384²) is allowed but takes gigabytes; the
-// fuzzer looks for bugs, not for the ceiling, so larger claims stop after the header.
-constexpr long long kMaxFuzzPixels = 1 << 20;
+// Decoding a header's claim up to kMaxImagePixels (16384²) is allowed but takes seconds to minutes
+// under the sanitizers; 256² reaches every decoder path, so larger claims stop after the header.
+constexpr long long kMaxFuzzPixels = 1 << 16;
 constexpr int kFaceSize = 8;
 
 }  // namespace

@@ -199,4 +199,26 @@ TEST(Codecs, AnImageClaimingTooManyPixelsIsRefusedBeforeDecoding) {
     fs::remove(path);
 }
 
+// Found by fuzz_image (tests/fuzz): a 250-byte PNG whose tEXt chunk claimed 1.1 GB made libpng
+// allocate and clear that much (5 s, 1 GB resident) before it found the file too short.
+TEST(Codecs, APngChunkClaimingMoreThanAChunkMayHoldIsRefusedWithoutAllocatingIt) {
+    const fs::path path = tempPath("chunk-liar.png");
+    {
+        std::vector<uint8_t> one = {0, 0, 0, 255};
+        std::vector<uint8_t> png = pbr::codec::encodePng(one.data(), 1, 1, 4, 6);
+        png.resize(33);  // signature and IHDR; then a tEXt chunk of 2^30 bytes, of which 12 are there
+        const uint8_t text[] = {0x40, 0, 0, 0, 't', 'E', 'X', 't', 'S', 'o', 'f', 't', 'w', 'a', 'r', 'e', 0, 'a', 'b', 'c'};
+        png.insert(png.end(), std::begin(text), std::end(text));
+        std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(png.data()), std::streamsize(png.size()));
+    }
+    try {
+        pbr::readImage(path);
+        FAIL() << "expected InputError";
+    } catch (const pbr::InputError& e) {
+        EXPECT_NE(std::string(e.what()).find(path.string()), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("a chunk claims 10737418"), std::string::npos) << e.what();
+    }
+    fs::remove(path);
+}
+
 }  // namespace
