@@ -17,6 +17,7 @@
 
 #include "core/error.h"
 #include "image/codecs.h"
+#include "image/exr_header_check.h"
 
 #define STB_IMAGE_STATIC
 #define STB_IMAGE_IMPLEMENTATION
@@ -56,6 +57,7 @@ int exrThreads() {
 }  // namespace
 
 Decoded readExr(const fs::path& path, bool headerOnly) {
+    checkExrAttributeSizes(path);  // before OpenEXR allocates what the header claims
     try {
         Imf::InputFile file(path.c_str(), exrThreads());
         const Imath::Box2i dw = file.header().dataWindow();

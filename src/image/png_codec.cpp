@@ -46,8 +46,8 @@ void pngFree(png_structp, png_voidp p) { std::free(p); }
 std::string readFailure(const PngState& s) {
     if (s.refused)
         return "a chunk claims " + std::to_string(s.refused) +
-               " bytes, more than a PNG chunk may hold (" + std::to_string(kMaxPngAllocation >> 20) +
-               " MiB); the file is damaged";
+               " bytes, more than a PNG chunk may hold (" +
+               std::to_string(kMaxPngAllocation >> 20) + " MiB); the file is damaged";
     return s.message;
 }
 

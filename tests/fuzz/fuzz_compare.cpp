@@ -77,15 +77,18 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const std::string_view input(reinterpret_cast<const char*>(data), size);
     const size_t textEnd = std::min(input.find('\0'), input.size());
     compare::ToleranceSpec tolerance;
-    fuzz::expectOnlyInputErrors(
-        [&] { tolerance = compare::parseToleranceSpec(input.substr(0, textEnd), "tolerance.json"); });
+    fuzz::expectOnlyInputErrors([&] {
+        tolerance = compare::parseToleranceSpec(input.substr(0, textEnd), "tolerance.json");
+    });
     if (textEnd + 1 >= size) return 0;
     const uint8_t mode = data[textEnd + 1];
     const std::string_view payload = input.substr(textEnd + 2);
     fuzz::expectOnlyInputErrors([&] {
         std::optional<compare::CompareInputs> inputs;
-        if (mode & 1) inputs = fileInputs(payload, mode & 2);
-        else inputs = synthesizedInputs(Bytes{payload});
+        if (mode & 1)
+            inputs = fileInputs(payload, mode & 2);
+        else
+            inputs = synthesizedInputs(Bytes{payload});
         if (!inputs) return;
         const compare::CompareResult result =
             compare::compareImages(*inputs, tolerance.fail, tolerance.warn);

@@ -8,7 +8,8 @@
 #include "fuzz_support.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-    const bool binary = size >= 4 && std::string_view(reinterpret_cast<const char*>(data), 4) == "glTF";
+    const bool binary =
+        size >= 4 && std::string_view(reinterpret_cast<const char*>(data), 4) == "glTF";
     const auto file = pbr::fuzz::writeInput(binary ? "model.glb" : "model.gltf", data, size);
     pbr::fuzz::expectOnlyInputErrors([&] { pbr::loadGltf(file); });
     return 0;

@@ -32,7 +32,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         try {
             parseScene(sceneToJson(scene), file, {});
         } catch (const InputError& e) {
-            throw std::logic_error(std::string("the dump of a valid scene does not parse: ") + e.what());
+            throw std::logic_error(std::string("the dump of a valid scene does not parse: ") +
+                                   e.what());
         }
     });
     return 0;

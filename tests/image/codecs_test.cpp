@@ -221,4 +221,30 @@ TEST(Codecs, APngChunkClaimingMoreThanAChunkMayHoldIsRefusedWithoutAllocatingIt)
     fs::remove(path);
 }
 
+// Found by fuzz_image: OpenEXR sizes a string attribute by its claim before reading it, so a
+// 250-byte file claiming a 1.8 GB string took 1.8 GB of memory. The claim is checked against the
+// bytes the file has.
+TEST(Codecs, AnExrAttributeClaimingMoreBytesThanTheFileHasIsRefused) {
+    const fs::path path = tempPath("attribute-liar.exr");
+    {
+        std::vector<uint8_t> exr = {0x76, 0x2f, 0x31, 0x01, 2, 0, 0, 0};  // magic, version 2
+        const std::string attribute("Software\0string\0", 16);
+        exr.insert(exr.end(), attribute.begin(), attribute.end());
+        const uint8_t size[] = {0, 0, 0, 0x08};  // 2^27 bytes, little-endian
+        exr.insert(exr.end(), std::begin(size), std::end(size));
+        exr.insert(exr.end(), {'o', 'i', 'i', 'o', 0});
+        std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(exr.data()), std::streamsize(exr.size()));
+    }
+    try {
+        pbr::readImage(path);
+        FAIL() << "expected InputError";
+    } catch (const pbr::InputError& e) {
+        EXPECT_NE(std::string(e.what()).find(path.string()), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("'Software' (string) claims 134217728 bytes, but the file has 5 left"),
+                  std::string::npos)
+            << e.what();
+    }
+    fs::remove(path);
+}
+
 }  // namespace
