@@ -305,10 +305,14 @@ ExposureRange hdrExposureRange(const Image& reference, const std::vector<uint8_t
     auto mid = positive.begin() + positive.size() / 2;
     std::nth_element(positive.begin(), mid, positive.end());
     const float median = *mid;
+    // In double: for a subnormal luminance (1e-40) the float quotient overflows to inf, and
+    // int(ceil(inf - inf)) was undefined (fuzz_compare).
+    const double start = std::log2(double(inverseAces(kExposureTarget)) / double(highest));
+    const double stop = std::log2(double(inverseAces(kExposureTarget)) / double(median));
     ExposureRange r;
-    r.start = std::log2(inverseAces(kExposureTarget) / highest);
-    r.stop = std::log2(inverseAces(kExposureTarget) / median);
-    r.count = std::clamp(int(std::ceil(r.stop - r.start)), 2, kMaxExposures);
+    r.start = float(start);
+    r.stop = float(stop);
+    r.count = int(std::clamp(std::ceil(double(r.stop - r.start)), 2.0, double(kMaxExposures)));
     return r;
 }
 
@@ -324,8 +328,8 @@ FlipMap hdrFlip(const Image& reference, const Image& test, const FlipOptions& op
     Scratch scratch;
     Prepared r, t;
     for (int e = 0; e < range.count; ++e) {
-        const float scale = std::exp2(range.start + float(e) * step);
-        auto toneMap = [scale](float v) { return flipAces(scale * v); };
+        const double scale = std::exp2(double(range.start) + double(e) * step);  // > FLT_MAX for tiny values
+        auto toneMap = [scale](float v) { return flipAces(float(scale * v)); };
         prepare(reference, toneMap, k, scratch, r);
         prepare(test, toneMap, k, scratch, t);
         maxFlipOfPrepared(r, t, map.values);

@@ -14,11 +14,22 @@
 #include <cstring>
 #include <memory>
 #include <thread>
+#include <vector>
 
 #include "core/error.h"
 #include "image/codecs.h"
 #include "image/exr_header_check.h"
 
+// stb_image allocates through these, so that a decode abandoned by an exception (HdrReader) can
+// free what it had allocated.
+namespace {
+void* stbMalloc(size_t size);
+[[maybe_unused]] void* stbRealloc(void* p, size_t size);
+void stbFree(void* p);
+}  // namespace
+#define STBI_MALLOC(size) stbMalloc(size)
+#define STBI_REALLOC(p, size) stbRealloc(p, size)
+#define STBI_FREE(p) stbFree(p)
 #define STB_IMAGE_STATIC
 #define STB_IMAGE_IMPLEMENTATION
 #define STBI_ONLY_HDR
@@ -27,8 +38,65 @@
 
 namespace fs = std::filesystem;
 
+namespace {
+
+thread_local std::vector<void*>* stbLive = nullptr;  // while a readHdr runs: its live allocations
+
+void* stbMalloc(size_t size) {
+    void* p = std::malloc(size);
+    if (p && stbLive) stbLive->push_back(p);
+    return p;
+}
+
+void stbForget(void* p) {
+    if (!p || !stbLive) return;
+    auto it = std::find(stbLive->begin(), stbLive->end(), p);
+    if (it != stbLive->end()) stbLive->erase(it);
+}
+
+[[maybe_unused]] void* stbRealloc(void* p, size_t size) {  // the HDR decoder never reallocates
+    void* q = std::realloc(p, size);
+    if (q) {
+        stbForget(p);
+        if (stbLive) stbLive->push_back(q);
+    }
+    return q;
+}
+
+void stbFree(void* p) {
+    stbForget(p);
+    std::free(p);
+}
+
+}  // namespace
+
 namespace pbr::codec {
 namespace {
+
+// stb_image's Radiance decoder reads a zero byte for every read past the end of the data, and a
+// run-length scanline cut short then loops forever on "copy 0 bytes" (fuzz_image: a 119-byte file
+// hung). The file is therefore read through callbacks that throw when asked for bytes past its
+// end: stb_image only asks for more when it needs more than the file has, so that is truncation.
+struct HdrTruncated {};
+
+struct HdrReader {
+    FILE* file;
+    std::vector<void*> live;  // stb_image's allocations, freed here if the decode is abandoned
+    explicit HdrReader(FILE* f) : file(f) { stbLive = &live; }
+    ~HdrReader() {
+        stbLive = nullptr;
+        for (void* p : live) std::free(p);
+    }
+    static stbi_io_callbacks callbacks() {
+        return {[](void* user, char* data, int size) -> int {
+                    const size_t n = std::fread(data, 1, size_t(size), static_cast<HdrReader*>(user)->file);
+                    if (n == 0) throw HdrTruncated{};
+                    return int(n);
+                },
+                [](void* user, int n) { std::fseek(static_cast<HdrReader*>(user)->file, n, SEEK_CUR); },
+                [](void* user) -> int { return std::feof(static_cast<HdrReader*>(user)->file); }};
+    }
+};
 
 // R, G, B, A (or Y, A) first, then the rest in file order: what readImage's RGBA expansion expects.
 std::vector<std::string> channelOrder(const Imf::ChannelList& list) {
@@ -120,15 +188,21 @@ Decoded readHdr(const fs::path& path, bool headerOnly) {
     out.channels = 3;
     out.floatingPoint = true;
     int comp = 0;
-    if (headerOnly) {
-        if (!stbi_info_from_file(f.get(), &out.width, &out.height, &comp))
-            throw InputError(path.string(), std::string("cannot read HDR: ") + stbi_failure_reason());
-        return out;
+    HdrReader reader(f.get());
+    const stbi_io_callbacks io = HdrReader::callbacks();
+    try {
+        if (headerOnly) {
+            if (!stbi_info_from_callbacks(&io, &reader, &out.width, &out.height, &comp))
+                throw InputError(path.string(), std::string("cannot read HDR: ") + stbi_failure_reason());
+            return out;
+        }
+        float* data = stbi_loadf_from_callbacks(&io, &reader, &out.width, &out.height, &comp, 3);
+        if (!data) throw InputError(path.string(), std::string("cannot decode HDR: ") + stbi_failure_reason());
+        out.pixels.assign(data, data + size_t(out.width) * size_t(out.height) * 3);
+        stbi_image_free(data);
+    } catch (const HdrTruncated&) {
+        throw InputError(path.string(), "cannot read HDR: the file ends early (truncated)");
     }
-    std::unique_ptr<float, void (*)(void*)> data(stbi_loadf_from_file(f.get(), &out.width, &out.height, &comp, 3),
-                                                 &stbi_image_free);
-    if (!data) throw InputError(path.string(), std::string("cannot decode HDR: ") + stbi_failure_reason());
-    out.pixels.assign(data.get(), data.get() + size_t(out.width) * size_t(out.height) * 3);
     return out;
 }
 

@@ -137,4 +137,18 @@ TEST(Flip, AcesCurveIsMonotonicAndClamped) {
 }
 
 }  // namespace
+// Found by fuzz_compare: a reference whose luminances are subnormal (1e-40) overflowed the float
+// exposure range to inf - inf, and int(NaN) is undefined behaviour.
+TEST(Flip, ExposureRangeOfSubnormalLuminancesIsFinite) {
+    const Image ref = flat(2, 2, 1e-40f, 1e-40f, 1e-40f);
+    const ExposureRange r = hdrExposureRange(ref);
+    EXPECT_TRUE(std::isfinite(r.start)) << r.start;
+    EXPECT_FLOAT_EQ(r.start, r.stop);  // one luminance: brightest and median are the same
+    EXPECT_EQ(r.count, 2);
+    // The brightest luminance (the value itself: the weights sum to 1) maps to 0.85.
+    EXPECT_NEAR(flipAces(float(std::exp2(double(r.start)) * 1e-40)), 0.85f, 1e-3f);
+    const FlipMap map = hdrFlip(ref, ref);
+    for (float v : map.values) EXPECT_EQ(v, 0.0f);
+}
+
 }  // namespace pbr::compare

@@ -247,4 +247,26 @@ TEST(Codecs, AnExrAttributeClaimingMoreBytesThanTheFileHasIsRefused) {
     fs::remove(path);
 }
 
+// Found by fuzz_image: stb_image reads zeros past the end of a Radiance file, and a run-length
+// scanline cut short then looped forever on "copy 0 bytes" (a 119-byte file hung pbrender).
+TEST(Codecs, ATruncatedRunLengthHdrScanlineIsAnErrorNotAHang) {
+    const fs::path path = tempPath("truncated-rle.hdr");
+    const std::string header = "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 8 +X 16\n";
+    const std::string scanline("\x02\x02\x00\x10\x03\x0e\x16\x1e", 8);  // 16 wide, 3 of 16 red bytes
+    std::ofstream(path, std::ios::binary) << header << scanline;
+    for (bool headerOnly : {false, true}) {
+        try {
+            const Decoded d = pbr::codec::readHdr(path, headerOnly);
+            EXPECT_TRUE(headerOnly) << "expected InputError";
+            EXPECT_EQ(d.width, 16);
+            EXPECT_EQ(d.height, 8);
+        } catch (const pbr::InputError& e) {
+            EXPECT_FALSE(headerOnly) << e.what();
+            EXPECT_NE(std::string(e.what()).find(path.string()), std::string::npos) << e.what();
+            EXPECT_NE(std::string(e.what()).find("ends early (truncated)"), std::string::npos) << e.what();
+        }
+    }
+    fs::remove(path);
+}
+
 }  // namespace
