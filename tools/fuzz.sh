@@ -3,8 +3,9 @@
 # or those named, for a bounded time, one after the other on one core. docs/fuzzing.md.
 #   tools/fuzz.sh [--time SECONDS] [--build-only] [scene|gltf|image|compare ...]
 # Environment: FUZZ_TIME (seconds per target, default 600), FUZZ_RSS_MB (2048), FUZZ_TIMEOUT
-# (seconds per input, 10), FUZZ_MAX_LEN (bytes per input, 65536), FUZZ_JOBS (build parallelism, 2), FUZZ_OUT (findings and logs,
-# build-fuzz/fuzz-out), PBRENDER_ASSET_ROOT (shared sample models to seed from, when present).
+# (seconds per input, 10), FUZZ_MAX_LEN (bytes per input, 65536), FUZZ_JOBS (build parallelism,
+# 2), FUZZ_OUT (findings and logs, build-fuzz/fuzz-out), FUZZ_ARGS (more libFuzzer flags, e.g.
+# "-fork=1 -ignore_crashes=1" to go on after a finding), PBRENDER_ASSET_ROOT (seed models).
 # Exit status: 0 no finding, 1 a target found something (see FUZZ_OUT/TARGET/), 2 bad usage.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -73,7 +74,7 @@ for t in "${targets[@]}"; do
   rc=0
   "$build/tests/fuzz/fuzz_$t" -max_total_time="$seconds" -rss_limit_mb="${FUZZ_RSS_MB:-2048}" \
       -timeout="${FUZZ_TIMEOUT:-10}" -max_len="${FUZZ_MAX_LEN:-65536}" -artifact_prefix="$artifacts/" -print_final_stats=1 \
-      "${dict[@]}" "${inputs[@]}" >"$log" 2>&1 || rc=$?
+      "${dict[@]}" ${FUZZ_ARGS:-} "${inputs[@]}" >"$log" 2>&1 || rc=$?
   elapsed=$(($(date +%s) - start))
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
   rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log" | tail -1)
