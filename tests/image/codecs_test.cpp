@@ -199,4 +199,74 @@ TEST(Codecs, AnImageClaimingTooManyPixelsIsRefusedBeforeDecoding) {
     fs::remove(path);
 }
 
+// Found by fuzz_image (tests/fuzz): a 250-byte PNG whose tEXt chunk claimed 1.1 GB made libpng
+// allocate and clear that much (5 s, 1 GB resident) before it found the file too short.
+TEST(Codecs, APngChunkClaimingMoreThanAChunkMayHoldIsRefusedWithoutAllocatingIt) {
+    const fs::path path = tempPath("chunk-liar.png");
+    {
+        std::vector<uint8_t> one = {0, 0, 0, 255};
+        std::vector<uint8_t> png = pbr::codec::encodePng(one.data(), 1, 1, 4, 6);
+        png.resize(33);  // signature and IHDR; then a tEXt chunk of 2^30 bytes, of which 12 are there
+        const uint8_t text[] = {0x40, 0, 0, 0, 't', 'E', 'X', 't', 'S', 'o', 'f', 't', 'w', 'a', 'r', 'e', 0, 'a', 'b', 'c'};
+        png.insert(png.end(), std::begin(text), std::end(text));
+        std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(png.data()), std::streamsize(png.size()));
+    }
+    try {
+        pbr::readImage(path);
+        FAIL() << "expected InputError";
+    } catch (const pbr::InputError& e) {
+        EXPECT_NE(std::string(e.what()).find(path.string()), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("a chunk claims 10737418"), std::string::npos) << e.what();
+    }
+    fs::remove(path);
+}
+
+// Found by fuzz_image: OpenEXR sizes a string attribute by its claim before reading it, so a
+// 250-byte file claiming a 1.8 GB string took 1.8 GB of memory. The claim is checked against the
+// bytes the file has.
+TEST(Codecs, AnExrAttributeClaimingMoreBytesThanTheFileHasIsRefused) {
+    const fs::path path = tempPath("attribute-liar.exr");
+    {
+        std::vector<uint8_t> exr = {0x76, 0x2f, 0x31, 0x01, 2, 0, 0, 0};  // magic, version 2
+        const std::string attribute("Software\0string\0", 16);
+        exr.insert(exr.end(), attribute.begin(), attribute.end());
+        const uint8_t size[] = {0, 0, 0, 0x08};  // 2^27 bytes, little-endian
+        exr.insert(exr.end(), std::begin(size), std::end(size));
+        exr.insert(exr.end(), {'o', 'i', 'i', 'o', 0});
+        std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(exr.data()), std::streamsize(exr.size()));
+    }
+    try {
+        pbr::readImage(path);
+        FAIL() << "expected InputError";
+    } catch (const pbr::InputError& e) {
+        EXPECT_NE(std::string(e.what()).find(path.string()), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("'Software' (string) claims 134217728 bytes, but the file has 5 left"),
+                  std::string::npos)
+            << e.what();
+    }
+    fs::remove(path);
+}
+
+// Found by fuzz_image: stb_image reads zeros past the end of a Radiance file, and a run-length
+// scanline cut short then looped forever on "copy 0 bytes" (a 119-byte file hung pbrender).
+TEST(Codecs, ATruncatedRunLengthHdrScanlineIsAnErrorNotAHang) {
+    const fs::path path = tempPath("truncated-rle.hdr");
+    const std::string header = "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 8 +X 16\n";
+    const std::string scanline("\x02\x02\x00\x10\x03\x0e\x16\x1e", 8);  // 16 wide, 3 of 16 red bytes
+    std::ofstream(path, std::ios::binary) << header << scanline;
+    for (bool headerOnly : {false, true}) {
+        try {
+            const Decoded d = pbr::codec::readHdr(path, headerOnly);
+            EXPECT_TRUE(headerOnly) << "expected InputError";
+            EXPECT_EQ(d.width, 16);
+            EXPECT_EQ(d.height, 8);
+        } catch (const pbr::InputError& e) {
+            EXPECT_FALSE(headerOnly) << e.what();
+            EXPECT_NE(std::string(e.what()).find(path.string()), std::string::npos) << e.what();
+            EXPECT_NE(std::string(e.what()).find("ends early (truncated)"), std::string::npos) << e.what();
+        }
+    }
+    fs::remove(path);
+}
+
 }  // namespace
