@@ -7,7 +7,6 @@
 #include "core/error.h"
 #include "image/oiio_plugin.h"
 
-
 namespace pbr::compare {
 namespace {
 
@@ -64,13 +63,15 @@ void countThresholds(const Image& ref, const Image& cand, const std::vector<uint
         }
 }
 
-void countNonFinite(const Image& ref, const Image& cand, const std::vector<uint8_t>& mask, PixelMetrics& m) {
+void countNonFinite(const Image& ref, const Image& cand, const std::vector<uint8_t>& mask,
+                    PixelMetrics& m) {
     PixelMetrics::NonFinite& n = m.nonFinite;
     for (size_t i = 0; i < ref.pixelCount(); ++i) {
         if (!compared(mask, i)) continue;
         for (const bool inCandidate : {false, true}) {
             const float* p = (inCandidate ? cand : ref).pixels.data() + i * 4;
-            const float* bad = std::find_if(p, p + m.channels, [](float v) { return !std::isfinite(v); });
+            const float* bad =
+                std::find_if(p, p + m.channels, [](float v) { return !std::isfinite(v); });
             if (bad == p + m.channels) continue;
             if (n.total() == 0)
                 n.firstX = int(i % size_t(ref.width)), n.firstY = int(i / size_t(ref.width)),
@@ -94,8 +95,8 @@ void globalErrors(const Image& ref, const Image& cand, const std::vector<uint8_t
     }
     oiio::CompareStats r;
     std::string error;
-    PBR_CHECK(oiio::plugin().compare(ref.pixels.data(), candidate->pixels.data(), ref.width, ref.height, 4,
-                                     m.channels, r, error),
+    PBR_CHECK(oiio::plugin().compare(ref.pixels.data(), candidate->pixels.data(), ref.width,
+                                     ref.height, 4, m.channels, r, error),
               "ImageBufAlgo::compare failed: " + error);
     const double scale = double(ref.pixelCount()) / double(m.comparedPixels);
     m.maxAbs = r.maxError;
@@ -132,9 +133,17 @@ PixelMetrics computePixelMetrics(const Image& reference, const Image& candidate,
             ? reference.pixelCount()
             : size_t(std::count_if(mask.begin(), mask.end(), [](uint8_t v) { return v != 0; }));
     if (m.comparedPixels == 0) return m;
-    globalErrors(reference, candidate, mask, m);
-    countThresholds(reference, candidate, mask, m);
     countNonFinite(reference, candidate, mask, m);
+    if (m.nonFinite.total() == 0) {
+        globalErrors(reference, candidate, mask, m);
+    } else {  // ImageBufAlgo::compare fails on infinities: the averages skip non-finite pairs
+        Image ref = reference, cand = candidate;
+        for (size_t i = 0; i < ref.pixels.size(); ++i)
+            if (!std::isfinite(ref.pixels[i]) || !std::isfinite(cand.pixels[i]))
+                ref.pixels[i] = cand.pixels[i] = 0.0f;
+        globalErrors(ref, cand, mask, m);
+    }
+    countThresholds(reference, candidate, mask, m);
     return m;
 }
 

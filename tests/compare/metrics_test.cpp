@@ -226,14 +226,17 @@ TEST(CompareMetrics, AnAllNaNImageFailsAFlipOnlyAndAnAnyOfTolerance) {
 }
 
 TEST(CompareMetrics, AnInfinitePixelIsAFailureNotAnInternalError) {
-    const Image ref = flat(8, 8, 1.0f, 1.0f, 1.0f);
+    Image ref = flat(8, 8, 1.0f, 1.0f, 1.0f);
     Image cand = ref;
     cand.at(1, 1)[2] = INFINITY;
+    ref.at(4, 4)[0] = cand.at(4, 4)[0] = INFINITY;  // inf - inf: ImageBufAlgo::compare gave up
     CompareResult r;
     ASSERT_NO_THROW(r = runHdr(ref, cand, {}));
     EXPECT_FALSE(r.pass());
     ASSERT_NE(findCheck(r, "finite"), nullptr);
-    EXPECT_NE(findCheck(r, "finite")->detail.find("of the candidate is inf"), std::string::npos);
+    EXPECT_NE(findCheck(r, "finite")->detail.find("1 in the reference, 2 in the candidate"), std::string::npos)
+        << findCheck(r, "finite")->detail;
+    EXPECT_EQ(r.pixels.maxAbs, 0.0) << "the averages skip the non-finite values";
 }
 
 TEST(CompareMetrics, SizeMismatchInMemoryNamesBothSizes) {
