@@ -27,6 +27,11 @@ bool allocatesLargeBuffers(int argc, char** argv) {
 }  // namespace
 
 void reexecWithHugePages(int argc, char** argv) {
+#ifdef __SANITIZE_ADDRESS__
+    // AddressSanitizer replaces malloc, so glibc's tunable would have no effect: the re-exec would
+    // only start the sanitizer runtime twice (CMakePresets.json "asan", tools/sanitize.sh).
+    return;
+#endif
     if (!allocatesLargeBuffers(argc, argv)) return;
     if (const char* opt = std::getenv("PBRENDER_HUGE_PAGES"); opt && std::string_view(opt) == "0") return;
     const char* current = std::getenv("GLIBC_TUNABLES");

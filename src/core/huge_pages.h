@@ -10,7 +10,8 @@ namespace pbr {
 
 // Re-executes /proc/self/exe with GLIBC_TUNABLES extended by glibc.malloc.hugetlb=1, for commands
 // that allocate large buffers (render, compare). Returns, doing nothing, when the tunable is
-// already set, PBRENDER_HUGE_PAGES=0, the kernel's transparent huge pages are off, or exec fails.
+// already set, PBRENDER_HUGE_PAGES=0, the kernel's transparent huge pages are off, exec fails, or
+// the build uses AddressSanitizer (its allocator replaces glibc's).
 void reexecWithHugePages(int argc, char** argv);
 
 }  // namespace pbr

@@ -5,6 +5,7 @@
 
 #include "core/error.h"
 #include "gpu/format_requirements.h"
+#include "gpu/sanitizer_support.h"
 
 namespace pbr::gpu {
 namespace {
@@ -75,6 +76,7 @@ std::vector<vk::raii::PhysicalDevice> physicalDevices(const vk::raii::Instance& 
     } catch (const vk::SystemError&) {
     }
     if (devices.empty()) throw RenderError(kNoDriverAdvice);
+    keepLoadedLibrariesForLeakReports();  // the driver and layers are loaded by now
     return devices;
 }
 

@@ -196,7 +196,7 @@ TEST(IblCache, MissOnEmptyOrMissingFolder) {
 }
 
 TEST(IblCache, TruncatedEntryIsRejected) {
-    expectRejected([](auto& b) { b.resize(b.size() - 100); }, "truncated");
+    expectRejected([](auto& b) { b.erase(b.end() - 100, b.end()); }, "truncated");
     expectRejected([](auto& b) { b.resize(b.size() / 2); }, "truncated");
     expectRejected([](auto& b) { b.resize(20); }, "truncated");
     expectRejected([](auto& b) { b.resize(3); }, "truncated");
