@@ -90,7 +90,9 @@ TEST(SharedEnvironments, Builds256FromA1kPanoramaQuickly) {
         "%dx%d panorama: read %.1f ms; 256² cube + mips, best of 5: %.1f ms; SH9 of the 32² level: "
         "%.2f ms\n",
         image.width, image.height, readMs, best, shMs);
+#ifndef __SANITIZE_ADDRESS__  // the bound is for optimised builds: -O1 + ASan took 3.4 s here
     EXPECT_LT(best, 1000.0);
+#endif
     EXPECT_GT(sh.coeffs[0].x, 0.0f);
 }
 
