@@ -21,7 +21,8 @@ void keepLoadedLibrariesForLeakReports() {
         },
         &loaded);
     // Outside the iteration, which holds the loader's lock. RTLD_NOLOAD only flags loaded objects.
-    for (const std::string& name : loaded) dlopen(name.c_str(), RTLD_LAZY | RTLD_NOLOAD | RTLD_NODELETE);
+    for (const std::string& name : loaded)
+        dlopen(name.c_str(), RTLD_LAZY | RTLD_NOLOAD | RTLD_NODELETE);
 #endif
 }
 
