@@ -138,12 +138,12 @@ Decoded readExr(const fs::path& path, bool headerOnly) {
         if (headerOnly) return out;
         out.pixels.resize(size_t(out.width) * size_t(out.height) * size_t(out.channels));
         const size_t xStride = sizeof(float) * size_t(out.channels), yStride = xStride * size_t(out.width);
-        // The frame buffer's base is the address of pixel (0, 0) of the data window's coordinates.
-        char* base = reinterpret_cast<char*>(out.pixels.data()) - ptrdiff_t(dw.min.x) * ptrdiff_t(xStride) -
-                     ptrdiff_t(dw.min.y) * ptrdiff_t(yStride);
+        // Slice::Make places the data window's first pixel at our buffer's start; computing the
+        // address of pixel (0, 0) ourselves would point outside the buffer (undefined behaviour)
+        // when the window does not start at the origin.
         Imf::FrameBuffer fb;
         for (size_t c = 0; c < names.size(); ++c)
-            fb.insert(names[c], Imf::Slice(Imf::FLOAT, base + c * sizeof(float), xStride, yStride));
+            fb.insert(names[c], Imf::Slice::Make(Imf::FLOAT, out.pixels.data() + c, dw, xStride, yStride));
         file.setFrameBuffer(fb);
         file.readPixels(dw.min.y, dw.max.y);
         return out;

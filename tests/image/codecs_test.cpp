@@ -94,6 +94,26 @@ INSTANTIATE_TEST_SUITE_P(Layouts, IntegerPng,
                                            IntegerCase{"rgba16", 4, OIIO::TypeDesc::UINT16}),
                          [](const auto& p) { return std::string(p.param.name); });
 
+// A data window far from the origin (an EXR crop of a huge frame) is read into a buffer of the
+// window's size, pixel for pixel as OpenImageIO reads it.
+TEST(Codecs, ExrWithADataWindowFarFromTheOriginReadsAsOpenImageIoDoes) {
+    const fs::path path = tempPath("window.exr");
+    auto out = OIIO::ImageOutput::create(path.string());
+    ASSERT_TRUE(out);
+    OIIO::ImageSpec spec(7, 5, 4, OIIO::TypeDesc::FLOAT);
+    spec.x = 1000000, spec.y = 2000000;
+    spec.full_x = 0, spec.full_y = 0, spec.full_width = 8, spec.full_height = 8;
+    const std::vector<float> px = pattern(7, 5, 4);
+    ASSERT_TRUE(out->open(path.string(), spec));
+    ASSERT_TRUE(out->write_image(OIIO::TypeDesc::FLOAT, px.data()));
+    out->close();
+    const Decoded ours = pbr::codec::readExr(path);
+    EXPECT_EQ(ours.width, 7);
+    EXPECT_EQ(ours.height, 5);
+    expectSame(ours, readWithOiio(path), 0.0f);
+    EXPECT_EQ(ours.pixels, px);
+}
+
 TEST(Codecs, JpegReadsAsOpenImageIoDoes) {
     const fs::path path = tempPath("rgb.jpg");
     writeWithOiio(path, 32, 16, 3, OIIO::TypeDesc::UINT8, pattern(32, 16, 3));
