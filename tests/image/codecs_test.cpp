@@ -59,6 +59,18 @@ Decoded readWithOiio(const fs::path& path) {
     return d;
 }
 
+// readImage(path) must throw InputError naming the file and saying `what`; removes the file.
+void expectRefusedNamingTheFile(const fs::path& path, const std::string& what) {
+    try {
+        pbr::readImage(path);
+        FAIL() << "expected InputError";
+    } catch (const pbr::InputError& e) {
+        EXPECT_NE(std::string(e.what()).find(path.string()), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+    }
+    fs::remove(path);
+}
+
 void expectSame(const Decoded& ours, const Decoded& oiio, float tolerance) {
     ASSERT_EQ(ours.width, oiio.width);
     ASSERT_EQ(ours.height, oiio.height);
@@ -209,14 +221,7 @@ TEST(Codecs, AnImageClaimingTooManyPixelsIsRefusedBeforeDecoding) {
         for (int i = 0; i < 4; ++i) png[size_t(29 + i)] = uint8_t(crc >> (24 - 8 * i));
         std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(png.data()), std::streamsize(png.size()));
     }
-    try {
-        pbr::readImage(path);
-        FAIL() << "expected InputError";
-    } catch (const pbr::InputError& e) {
-        EXPECT_NE(std::string(e.what()).find(path.string()), std::string::npos) << e.what();
-        EXPECT_NE(std::string(e.what()).find("65535x65535 pixels: the limit is"), std::string::npos) << e.what();
-    }
-    fs::remove(path);
+    expectRefusedNamingTheFile(path, "65535x65535 pixels: the limit is");
 }
 
 // Found by fuzz_image (tests/fuzz): a 250-byte PNG whose tEXt chunk claimed 1.1 GB made libpng
@@ -231,14 +236,7 @@ TEST(Codecs, APngChunkClaimingMoreThanAChunkMayHoldIsRefusedWithoutAllocatingIt)
         png.insert(png.end(), std::begin(text), std::end(text));
         std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(png.data()), std::streamsize(png.size()));
     }
-    try {
-        pbr::readImage(path);
-        FAIL() << "expected InputError";
-    } catch (const pbr::InputError& e) {
-        EXPECT_NE(std::string(e.what()).find(path.string()), std::string::npos) << e.what();
-        EXPECT_NE(std::string(e.what()).find("a chunk claims 10737418"), std::string::npos) << e.what();
-    }
-    fs::remove(path);
+    expectRefusedNamingTheFile(path, "a chunk claims 10737418");
 }
 
 // Found by fuzz_image: OpenEXR sizes a string attribute by its claim before reading it, so a
