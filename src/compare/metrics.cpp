@@ -134,14 +134,25 @@ PixelMetrics computePixelMetrics(const Image& reference, const Image& candidate,
             : size_t(std::count_if(mask.begin(), mask.end(), [](uint8_t v) { return v != 0; }));
     if (m.comparedPixels == 0) return m;
     countNonFinite(reference, candidate, mask, m);
-    if (m.nonFinite.total() == 0) {
+    // ImageBufAlgo::compare fails when a difference is not a finite float (a NaN or infinite
+    // value, or finite values too far apart): such pairs are left out of its averages, and the
+    // largest difference is then infinite, at the first of them.
+    auto unbounded = [&](size_t i) {
+        return !std::isfinite(reference.pixels[i] - candidate.pixels[i]);
+    };
+    size_t first = 0;
+    while (first < reference.pixels.size() && !unbounded(first)) ++first;
+    if (first == reference.pixels.size()) {
         globalErrors(reference, candidate, mask, m);
-    } else {  // ImageBufAlgo::compare fails on infinities: the averages skip non-finite pairs
+    } else {
         Image ref = reference, cand = candidate;
-        for (size_t i = 0; i < ref.pixels.size(); ++i)
-            if (!std::isfinite(ref.pixels[i]) || !std::isfinite(cand.pixels[i]))
-                ref.pixels[i] = cand.pixels[i] = 0.0f;
+        for (size_t i = first; i < ref.pixels.size(); ++i)
+            if (unbounded(i)) ref.pixels[i] = cand.pixels[i] = 0.0f;
         globalErrors(ref, cand, mask, m);
+        m.maxAbs = std::numeric_limits<double>::infinity();
+        m.maxX = int(first / 4 % size_t(reference.width)),
+        m.maxY = int(first / 4 / size_t(reference.width));
+        m.maxChannel = int(first % 4);
     }
     countThresholds(reference, candidate, mask, m);
     return m;

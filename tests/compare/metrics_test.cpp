@@ -236,7 +236,23 @@ TEST(CompareMetrics, AnInfinitePixelIsAFailureNotAnInternalError) {
     ASSERT_NE(findCheck(r, "finite"), nullptr);
     EXPECT_NE(findCheck(r, "finite")->detail.find("1 in the reference, 2 in the candidate"), std::string::npos)
         << findCheck(r, "finite")->detail;
-    EXPECT_EQ(r.pixels.maxAbs, 0.0) << "the averages skip the non-finite values";
+    EXPECT_TRUE(std::isinf(r.pixels.maxAbs));
+    EXPECT_EQ(r.pixels.maxX, 1);
+    EXPECT_EQ(r.pixels.maxY, 1);
+    EXPECT_EQ(r.pixels.meanAbs, 0.0) << "the averages skip the unbounded pairs";
+}
+
+// Found by fuzz_compare: two finite values too far apart for a float difference (±3.0e38) made
+// ImageBufAlgo::compare fail, which ended on an internal check.
+TEST(CompareMetrics, FiniteValuesWhoseDifferenceOverflowsAreAnInfiniteDifference) {
+    const Image ref = flat(4, 4, 3.0e38f, 0.0f, 0.0f);
+    const Image cand = flat(4, 4, -3.0e38f, 0.0f, 0.0f);
+    CompareResult r;
+    ASSERT_NO_THROW(r = runHdr(ref, cand, {}));
+    EXPECT_FALSE(r.pass());
+    EXPECT_TRUE(std::isinf(r.pixels.maxAbs));
+    EXPECT_EQ(r.pixels.failing, 16u);
+    EXPECT_EQ(findCheck(r, "finite"), nullptr) << "every value is finite";
 }
 
 TEST(CompareMetrics, SizeMismatchInMemoryNamesBothSizes) {
