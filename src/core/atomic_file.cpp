@@ -4,7 +4,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-
 #include <atomic>
 #include <cerrno>
 #include <cstring>
@@ -34,7 +33,8 @@ fs::path temporarySibling(const fs::path& target) {
 // Library messages (libpng, OpenEXR) name the file they were given: the temporary one.
 std::string withTargetName(std::string message, const fs::path& temp, const fs::path& target) {
     const std::string tempName = temp.filename().string(), targetName = target.filename().string();
-    for (size_t at = message.find(tempName); at != std::string::npos; at = message.find(tempName, at))
+    for (size_t at = message.find(tempName); at != std::string::npos;
+         at = message.find(tempName, at + targetName.size()))
         message.replace(at, tempName.size(), targetName);
     return message;
 }
@@ -59,6 +59,10 @@ void writeAtomically(const fs::path& requested, const std::function<void(const f
     createOutputFolder(target);
     const fs::path temp = temporarySibling(target);
     InterruptibleTemporary registered(temp);
+    auto discard = [&] {
+        std::error_code ignored;
+        fs::remove(temp, ignored);
+    };
     try {
         write(temp);
         try {
@@ -67,16 +71,13 @@ void writeAtomically(const fs::path& requested, const std::function<void(const f
             throw InputError(target.string(), "cannot write output: " + e.code().message());
         }
     } catch (const InputError& e) {
-        std::error_code ignored;
-        fs::remove(temp, ignored);
+        discard();
         throw InputError(withTargetName(e.what(), temp, target));
     } catch (const RenderError& e) {
-        std::error_code ignored;
-        fs::remove(temp, ignored);
+        discard();
         throw RenderError(withTargetName(e.what(), temp, target));
     } catch (...) {
-        std::error_code ignored;
-        fs::remove(temp, ignored);
+        discard();
         throw;
     }
 }

@@ -325,6 +325,9 @@ void IblCache::store(const std::string& key, const IblData& data) const {
         writeAtomically(file, [&](const fs::path& temp) {
             std::ofstream out(temp, std::ios::binary | std::ios::trunc);
             if (!out) throw std::runtime_error(std::strerror(errno));
+            // Owner-only whatever the umask (002 would make it group-writable, and load refuses
+            // entries others may write).
+            fs::permissions(temp, fs::perms::owner_read | fs::perms::owner_write);
             out.write(reinterpret_cast<const char*>(header.data()), std::streamsize(header.size()));
             for (const Cubemap* cube : {&data.radiance, &data.prefiltered})
                 for (const auto& level : cube->levels)

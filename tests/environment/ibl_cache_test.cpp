@@ -3,6 +3,7 @@
 #include "environment/ibl_cache.h"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -351,11 +352,18 @@ TEST(IblCache, AnEntryThatIsALinkOrWritableByOthersIsRejected) {
     EXPECT_NE(err.find("IBL cache entry not used: writable by other users"), std::string::npos) << err;
 }
 
-TEST(IblCache, StoreCreatesTheFolderForItsOwnerOnly) {
+// The folder and the entries are the owner's only, also under a umask of 002 (which would make
+// entries group-writable, and every later load would refuse them).
+TEST(IblCache, StoreCreatesTheFolderAndEntriesForItsOwnerOnly) {
     test::TempFolder tmp;
     const IblCache cache(tmp.path / "new");
+    const mode_t old = ::umask(002);
     cache.store(kKey, sampleData(4));
+    ::umask(old);
     EXPECT_EQ(fs::status(tmp.path / "new").permissions() & fs::perms::all, fs::perms::owner_all);
+    EXPECT_EQ(fs::status(cache.entryPath(kKey)).permissions() & fs::perms::all,
+              fs::perms::owner_read | fs::perms::owner_write);
+    EXPECT_TRUE(cache.load(kKey).has_value());
 }
 
 TEST(IblCache, InconsistentDataIsABug) {
