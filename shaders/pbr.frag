@@ -17,6 +17,9 @@ layout(set = 0, binding = kBindingEnvironment) uniform samplerCube environmentMa
 layout(set = 0, binding = kBindingPrefiltered) uniform samplerCube prefilteredMap;
 layout(set = 0, binding = kBindingBrdfLut) uniform sampler2D brdfLut;
 layout(std430, set = 0, binding = kBindingLights) readonly buffer Lights { GpuLight lights[]; };
+layout(set = 0, binding = kBindingShadowMap) uniform sampler2DArrayShadow shadowMap;
+layout(std430, set = 0, binding = kBindingShadowViews) readonly buffer ShadowViews { ShadowView shadowViews[]; };
+#include "shared/shadows.glsl"
 layout(set = 1, binding = kBindingMaterialUniforms) uniform Material { MaterialUniforms material; };
 layout(set = 1, binding = kBindingMaterialTextures) uniform sampler2D textures[kTextureSlotCount];
 
@@ -149,12 +152,21 @@ void main() {
 
     vec3 directDiffuse = vec3(0.0), directSpecular = vec3(0.0);
     vec3 firstF = vec3(0.0);
-    float firstD = 0.0, firstG = 0.0;
+    float firstD = 0.0, firstG = 0.0, firstShadow = 1.0;
     for (int i = 0; i < frame.modes.z; ++i) {
         vec3 l;
         vec3 radiance = incidentLight(lights[i], inWorldPos, l);
         float NoL = dot(n, l);
-        if (NoL <= 0.0) continue;
+        // A normal map can turn n toward a light the surface itself hides: with shadows that is
+        // a shadow (the depth test would agree), without them the thesis's shading is kept.
+        bool selfShadowed = lights[i].cone.w >= 0.0 && dot(s.ng, l) <= 0.0;
+        if (selfShadowed && i == 0) firstShadow = 0.0;
+        if (NoL <= 0.0 || selfShadowed) continue;
+        if (max(radiance.r, max(radiance.g, radiance.b)) <= 0.0) continue;  // outside a cone or range
+        float visibility = shadowVisibility(lights[i], inWorldPos, s.ng, frame.shadow.x, frame.shadow.y);
+        if (i == 0) firstShadow = visibility;
+        if (visibility <= 0.0) continue;
+        radiance *= visibility;
         vec3 h = normalize(l + v);
         float NoH = max(dot(n, h), 0.0), VoH = max(dot(v, h), 0.0);
         vec3 F = F_SchlickSG(f0, VoH);
@@ -201,6 +213,7 @@ void main() {
         case kViewMetallic: color = vec3(s.metallic); break;
         case kViewRoughness: color = vec3(s.roughness); break;
         case kViewAaRoughness: color = vec3(roughness); break;
+        case kViewShadow: color = vec3(firstShadow); break;
         case kViewSpecularOcclusion: color = vec3(specularVisibility); break;
         case kViewEnergyCompensation: color = iblCompensation - 1.0; break;
         case kViewOcclusion: color = vec3(s.occlusion); break;

@@ -14,6 +14,8 @@ PBR_CONST int kBindingEnvironment = 1;   // radiance cube with mips
 PBR_CONST int kBindingPrefiltered = 2;   // split-sum specular cube
 PBR_CONST int kBindingBrdfLut = 3;       // split-sum (A, B) table
 PBR_CONST int kBindingLights = 4;        // storage buffer of GpuLight, FrameUniforms.modes.z of them
+PBR_CONST int kBindingShadowMap = 5;     // depth array, one layer per shadow view (compare sampler)
+PBR_CONST int kBindingShadowViews = 6;   // storage buffer of ShadowView, one per layer
 PBR_CONST int kBindingMaterialUniforms = 0;
 PBR_CONST int kBindingMaterialTextures = 1;  // array of kTextureSlotCount
 PBR_CONST int kTextureSlotCount = 5;
@@ -23,6 +25,9 @@ PBR_CONST int kBindingPrefilterTarget = 1;
 
 // Lights per frame (a storage buffer: scene lights plus glTF lights); more is an input error.
 PBR_CONST int kMaxLights = 4096;
+
+// Shadow-map layers per frame (six per point light); lights past them cast no shadow.
+PBR_CONST int kMaxShadowLayers = 24;
 
 // Light kinds and attenuation models.
 PBR_CONST int kLightPoint = 0;
@@ -35,7 +40,16 @@ struct GpuLight {
     vec4 positionType;   // xyz world position, w kind (kLight*)
     vec4 directionRange; // xyz direction light travels, w range (0 = infinite)
     vec4 colorR0;        // rgb colour × intensity, w reference distance r0
-    vec4 cone;           // x cos(inner), y cos(outer), z falloff model, w unused
+    vec4 cone;           // x cos(inner), y cos(outer), z falloff model, w first shadow layer (-1: none)
+};
+
+// One layer of the shadow map: how a world point projects into it and the world size of a texel.
+PBR_CONST int kShadowOrthographic = 0;  // directional lights
+PBR_CONST int kShadowPerspective = 1;   // spot lights (one layer) and point lights (six, one per cube face)
+struct ShadowView {
+    mat4 viewProj;  // world → clip, depth 0..1 (Vulkan)
+    vec4 params;    // x kShadow*, y texel size: world units (orthographic) or per unit of clip w,
+                    // z 1 on the six layers of a cube (+X −X +Y −Y +Z −Z), w unused
 };
 
 struct FrameUniforms {
@@ -48,6 +62,7 @@ struct FrameUniforms {
     ivec4 features;     // x kFeature* bits, y has BRDF table (kBindingBrdfLut holds A, B), zw unused
     vec4 background;    // linear RGBA for a colour background
     vec4 depthRange;    // x near, y far (depth view)
+    vec4 shadow;        // x PCF radius in texels, y shadow-map size in texels, zw unused
     vec4 sh[9];         // irradiance SH, pre-convolved: E(n)/π = Σ sh[i] Y_i(n)
 };
 

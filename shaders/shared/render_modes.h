@@ -28,6 +28,7 @@ PBR_CONST int kViewDepth = 17;
 PBR_CONST int kViewSpecularOcclusion = 18;  // specular occlusion × horizon occlusion
 PBR_CONST int kViewEnergyCompensation = 19;  // multiple-scattering factor − 1, per channel
 PBR_CONST int kViewAaRoughness = 20;         // roughness after specular anti-aliasing
+PBR_CONST int kViewShadow = 21;              // shadow-map visibility of the first light
 
 // Shading features (FrameUniforms.features.x bits): each term beyond the thesis's pipeline can be
 // switched off, so the thesis stays reproducible exactly (docs/shading.md).

@@ -73,7 +73,48 @@ Model makeSphereGrid(int rows, int cols, glm::vec3 baseColor, int segments) {
     return model;
 }
 
-std::vector<std::string> builtinModelNames() { return {"sphere-grid", "sphere"}; }
+Model makeGroundPlane(int cells) {
+    Model model;
+    model.source = "builtin:plane";
+    Primitive prim;
+    for (int j = 0; j <= cells; ++j)
+        for (int i = 0; i <= cells; ++i) {
+            Vertex vert;
+            vert.uv0 = {float(i) / float(cells), float(j) / float(cells)};
+            vert.uv1 = vert.uv0;
+            vert.position = {vert.uv0.x * 2.0f - 1.0f, 0.0f, vert.uv0.y * 2.0f - 1.0f};
+            vert.normal = {0.0f, 1.0f, 0.0f};
+            vert.tangent = {1.0f, 0.0f, 0.0f, 1.0f};
+            prim.vertices.push_back(vert);
+        }
+    const uint32_t stride = uint32_t(cells) + 1;
+    for (uint32_t j = 0; j < uint32_t(cells); ++j)
+        for (uint32_t i = 0; i < uint32_t(cells); ++i) {
+            const uint32_t a = j * stride + i, b = a + 1, c = a + stride, d = c + 1;
+            prim.indices.insert(prim.indices.end(), {a, c, d, a, d, b});  // counter-clockwise seen from +Y
+        }
+    prim.hasTangents = true;
+    prim.boundsMin = {-1.0f, 0.0f, -1.0f};
+    prim.boundsMax = {1.0f, 0.0f, 1.0f};
+    prim.material = 0;
+    Material mat;
+    mat.name = "plane";
+    mat.baseColorFactor = glm::vec4(0.8f, 0.8f, 0.8f, 1.0f);
+    mat.metallicFactor = 0.0f;
+    mat.roughnessFactor = 0.7f;
+    model.materials.push_back(mat);
+    Mesh mesh;
+    mesh.name = "plane";
+    mesh.primitives.push_back(std::move(prim));
+    model.meshes.push_back(std::move(mesh));
+    MeshInstance inst;
+    inst.mesh = 0;
+    inst.nodeName = "plane";
+    model.instances.push_back(inst);
+    return model;
+}
+
+std::vector<std::string> builtinModelNames() { return {"sphere-grid", "sphere", "plane"}; }
 
 Model makeBuiltinModel(std::string_view name) {
     if (name == "sphere-grid") return makeSphereGrid(5, 5, glm::vec3(0.8f, 0.1f, 0.1f));
@@ -85,6 +126,7 @@ Model makeBuiltinModel(std::string_view name) {
         model.materials[0].roughnessFactor = 0.5f;
         return model;
     }
+    if (name == "plane") return makeGroundPlane(32);
     throw InputError("unknown builtin model '" + std::string(name) + "'");
 }
 

@@ -16,7 +16,12 @@ Primitive makeUvSphere(int segments, int rings);
 // roughness rises 0→1 along columns (left to right), metallic 0→1 along rows (bottom to top).
 Model makeSphereGrid(int rows, int cols, glm::vec3 baseColor, int segments = 64);
 
-// Names accepted by makeBuiltinModel: "sphere-grid", "sphere", ...
+// A 2 × 2 square in y = 0 (x, z in [−1, 1]) facing +Y, as `cells` × `cells` quads (small
+// triangles keep interpolated positions exact), one grey dielectric material "plane": a floor to
+// catch shadows, scaled by the model transform.
+Model makeGroundPlane(int cells);
+
+// Names accepted by makeBuiltinModel: "sphere-grid", "sphere", "plane".
 std::vector<std::string> builtinModelNames();
 
 // Throws InputError for an unknown name.

@@ -83,6 +83,7 @@ void writeStatsFile(const std::filesystem::path& file, const BatchStats& stats) 
     j["textures"] = s.textures;
     j["iblCache"] = s.iblCache;
     j["sceneDeviceBytes"] = s.deviceBytes;
+    j["shadowLayers"] = s.shadowLayers;
     j["peakResidentBytes"] = peakResidentBytes();
     for (const auto& [name, ms] : s.stageMs) j["stagesMs"][name] = ms;
     j["totalMs"] = s.totalMs();

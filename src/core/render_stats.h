@@ -18,6 +18,7 @@ struct RenderStats {
     std::string device;
     size_t deviceBytes = 0;  // textures + geometry of the scene
     size_t textureUploads = 0;  // textures uploaded by this render (0 when the upload was reused)
+    int shadowLayers = 0;       // shadow-map layers rendered (6 per point light)
     std::string iblCache = "off";  // "hit", "miss", "off" (no disk cache) or "reused" (in-process)
 
     void add(const std::string& stage, double ms);

@@ -8,7 +8,8 @@ vk::raii::ShaderModule createShaderModule(const vk::raii::Device& device, std::s
 
 vk::raii::Pipeline createGraphicsPipeline(const vk::raii::Device& device, const GraphicsPipelineDesc& desc) {
     const vk::raii::ShaderModule vert = createShaderModule(device, desc.vertexSpirv);
-    const vk::raii::ShaderModule frag = createShaderModule(device, desc.fragmentSpirv);
+    const bool hasFragment = !desc.fragmentSpirv.empty();
+    const vk::raii::ShaderModule frag = hasFragment ? createShaderModule(device, desc.fragmentSpirv) : nullptr;
     const vk::SpecializationInfo specialization{
         .mapEntryCount = uint32_t(desc.specializationEntries.size()),
         .pMapEntries = desc.specializationEntries.data(),
@@ -17,7 +18,7 @@ vk::raii::Pipeline createGraphicsPipeline(const vk::raii::Device& device, const 
     const std::array stages = {
         vk::PipelineShaderStageCreateInfo{.stage = vk::ShaderStageFlagBits::eVertex, .module = *vert, .pName = "main"},
         vk::PipelineShaderStageCreateInfo{.stage = vk::ShaderStageFlagBits::eFragment,
-                                          .module = *frag,
+                                          .module = hasFragment ? *frag : vk::ShaderModule{},
                                           .pName = "main",
                                           .pSpecializationInfo = desc.specializationEntries.empty() ? nullptr : &specialization}};
     const vk::PipelineVertexInputStateCreateInfo vertexInput{
@@ -30,6 +31,10 @@ vk::raii::Pipeline createGraphicsPipeline(const vk::raii::Device& device, const 
     const vk::PipelineRasterizationStateCreateInfo raster{.polygonMode = vk::PolygonMode::eFill,
                                                           .cullMode = desc.cullMode,
                                                           .frontFace = desc.frontFace,
+                                                          .depthBiasEnable = desc.depthBiasConstant != 0.0f ||
+                                                                             desc.depthBiasSlope != 0.0f,
+                                                          .depthBiasConstantFactor = desc.depthBiasConstant,
+                                                          .depthBiasSlopeFactor = desc.depthBiasSlope,
                                                           .lineWidth = 1.0f};
     const vk::PipelineMultisampleStateCreateInfo multisample{.rasterizationSamples = desc.samples,
                                                              .alphaToCoverageEnable = desc.alphaToCoverage};
@@ -47,7 +52,8 @@ vk::raii::Pipeline createGraphicsPipeline(const vk::raii::Device& device, const 
         .dstAlphaBlendFactor = vk::BlendFactor::eOneMinusSrcAlpha,
         .alphaBlendOp = vk::BlendOp::eAdd,
         .colorWriteMask = all};
-    const vk::PipelineColorBlendStateCreateInfo blend{.attachmentCount = 1, .pAttachments = &attachment};
+    const bool hasColor = desc.colorFormat != vk::Format::eUndefined;
+    const vk::PipelineColorBlendStateCreateInfo blend{.attachmentCount = hasColor ? 1u : 0u, .pAttachments = &attachment};
     std::vector<vk::DynamicState> dynamicStates = {vk::DynamicState::eViewport, vk::DynamicState::eScissor};
     if (desc.dynamicCullAndFrontFace) {
         dynamicStates.push_back(vk::DynamicState::eCullMode);
@@ -55,12 +61,12 @@ vk::raii::Pipeline createGraphicsPipeline(const vk::raii::Device& device, const 
     }
     const vk::PipelineDynamicStateCreateInfo dynamic{.dynamicStateCount = uint32_t(dynamicStates.size()),
                                                      .pDynamicStates = dynamicStates.data()};
-    const vk::PipelineRenderingCreateInfo rendering{.colorAttachmentCount = 1,
+    const vk::PipelineRenderingCreateInfo rendering{.colorAttachmentCount = hasColor ? 1u : 0u,
                                                     .pColorAttachmentFormats = &desc.colorFormat,
                                                     .depthAttachmentFormat = desc.depthFormat};
     return device.createGraphicsPipeline(nullptr, vk::GraphicsPipelineCreateInfo{
                                                       .pNext = &rendering,
-                                                      .stageCount = uint32_t(stages.size()),
+                                                      .stageCount = hasFragment ? 2u : 1u,
                                                       .pStages = stages.data(),
                                                       .pVertexInputState = &vertexInput,
                                                       .pInputAssemblyState = &inputAssembly,

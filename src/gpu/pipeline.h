@@ -14,11 +14,11 @@ vk::raii::ShaderModule createShaderModule(const vk::raii::Device& device, std::s
 
 struct GraphicsPipelineDesc {
     std::span<const uint32_t> vertexSpirv;
-    std::span<const uint32_t> fragmentSpirv;
+    std::span<const uint32_t> fragmentSpirv;  // empty: no fragment stage (depth only)
     vk::PipelineLayout layout;
     std::vector<vk::VertexInputBindingDescription> bindings;
     std::vector<vk::VertexInputAttributeDescription> attributes;
-    vk::Format colorFormat = vk::Format::eR32G32B32A32Sfloat;
+    vk::Format colorFormat = vk::Format::eR32G32B32A32Sfloat;  // eUndefined: no colour attachment
     vk::Format depthFormat = vk::Format::eD32Sfloat;
     vk::SampleCountFlagBits samples = vk::SampleCountFlagBits::e1;
     vk::CullModeFlags cullMode = vk::CullModeFlagBits::eBack;
@@ -27,6 +27,7 @@ struct GraphicsPipelineDesc {
     bool depthWrite = true;
     vk::CompareOp depthCompare = vk::CompareOp::eLess;
     bool blend = false;  // premultiplied-alpha "over"
+    float depthBiasConstant = 0.0f, depthBiasSlope = 0.0f;  // both 0: no depth bias
     bool alphaToCoverage = false;
     bool dynamicCullAndFrontFace = false;  // set per draw (double-sided, mirrored instances)
     std::vector<vk::SpecializationMapEntry> specializationEntries;  // fragment stage

@@ -31,7 +31,7 @@ Image createImage(const Context& ctx, const ImageDesc& desc) {
     img.format = desc.format;
     img.extent = desc.extent;
     img.mipLevels = desc.mipLevels;
-    img.layers = desc.cube ? 6 : 1;
+    img.layers = desc.cube ? 6 : std::max(desc.arrayLayers, 1u);
     img.samples = desc.samples;
     img.image = ctx.device().createImage(
         {.flags = desc.cube ? vk::ImageCreateFlagBits::eCubeCompatible : vk::ImageCreateFlags{},
@@ -51,7 +51,9 @@ Image createImage(const Context& ctx, const ImageDesc& desc) {
     img.image.bindMemory(*img.memory, 0);
     img.view = ctx.device().createImageView(
         {.image = *img.image,
-         .viewType = desc.cube ? vk::ImageViewType::eCube : vk::ImageViewType::e2D,
+         .viewType = desc.cube              ? vk::ImageViewType::eCube
+                     : desc.arrayLayers > 0 ? vk::ImageViewType::e2DArray
+                                            : vk::ImageViewType::e2D,
          .format = desc.format,
          .subresourceRange = {desc.aspect, 0, desc.mipLevels, 0, img.layers}});
     return img;

@@ -37,6 +37,7 @@ struct ImageDesc {
     vk::Extent2D extent;
     uint32_t mipLevels = 1;
     bool cube = false;  // 6 layers, cube-compatible, samplerCube view
+    uint32_t arrayLayers = 0;  // > 0: that many layers behind a 2D-array view (not with cube)
     vk::SampleCountFlagBits samples = vk::SampleCountFlagBits::e1;
     vk::ImageUsageFlags usage;
     vk::ImageAspectFlags aspect = vk::ImageAspectFlagBits::eColor;

@@ -344,6 +344,7 @@ void refreshScene(GpuScene& gpuScene, const LoadedScene& scene) {
                 draw.material = *gpuScene.materialSets[gpuScene.materialIndex.at({mi, prim.material, prim.hasTangents})];
                 draw.constants = {world, normalMatrixFor(world)};
                 draw.blend = mat.alphaMode == AlphaMode::Blend;
+                draw.masked = mat.alphaMode == AlphaMode::Mask;
                 draw.doubleSided = mat.doubleSided;
                 draw.mirrored = draw.constants.normalMatrix[3][3] < 0.0f;
                 draw.center = glm::vec3(world * glm::vec4((prim.boundsMin + prim.boundsMax) * 0.5f, 1.0f));

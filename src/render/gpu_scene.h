@@ -30,6 +30,7 @@ struct Draw {
     vk::DescriptorSet material;
     DrawConstants constants;
     bool blend = false;
+    bool masked = false;  // alpha mask: the shadow pass must test the base colour's alpha
     bool doubleSided = false;
     bool mirrored = false;  // negative determinant: winding flips
     glm::vec3 center{0.0f};  // world-space centre, for back-to-front sorting of blended draws

@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "core/error.h"
+#include "core/log.h"
 #include "image/filtered_downsample.h"
 #include "environment/ibl_cache.h"
 #include "render/environment_gpu.h"
@@ -15,14 +16,16 @@
 #include "render/frame_targets.h"
 #include "render/gpu_scene.h"
 #include "render/pipelines.h"
+#include "render/shadow_pass.h"
 #include "render/supersample.h"
 #include "scene/camera.h"
 #include "scene/frame_lights.h"
+#include "scene/shadow_views.h"
 #include "shared/gpu_types.h"
 
 namespace pbr {
 
-static_assert(sizeof(shader::FrameUniforms) == 2 * 64 + 7 * 16 + 9 * 16, "std140 layout of FrameUniforms");
+static_assert(sizeof(shader::FrameUniforms) == 2 * 64 + 8 * 16 + 9 * 16, "std140 layout of FrameUniforms");
 static_assert(sizeof(shader::GpuLight) == 64, "std430 layout of GpuLight");
 
 struct Renderer::Impl {
@@ -60,7 +63,7 @@ struct Renderer::Impl {
     vk::raii::DescriptorPool framePool = nullptr;
     std::optional<vk::raii::DescriptorSets> frameSets;
     // What frameSets point at.
-    std::tuple<const GpuEnvironment*, const Pipelines*, const gpu::Image*, vk::Buffer> frameSetFor{};
+    std::tuple<const GpuEnvironment*, const Pipelines*, const gpu::Image*, vk::Buffer, vk::ImageView> frameSetFor{};
     std::array<gpu::Buffer, kSlots> readback;
     std::array<std::vector<float>, kSlots> supersampled;  // filtered frames of supersampled renders
     // The uploaded scene (for LoadedScene::contentId == uploadedId) and the device models it uses.
@@ -68,12 +71,18 @@ struct Renderer::Impl {
     uint64_t uploadedId = 0;
     const Pipelines* uploadedPipes = nullptr;
     std::map<std::string, std::shared_ptr<GpuModel>> modelCache;
+    // Shadow maps (created on first use) and their depth pipelines per forward layout.
+    std::unique_ptr<ShadowMaps> shadowMaps;
+    std::map<const Pipelines*, std::unique_ptr<ShadowPipelines>> shadowPipelines;
+    int warnedUnshadowed = 0;  // lights last reported as casting no shadow for want of layers
 
     void prepareEnvironment(const LoadedScene& loaded, RenderStats& stats);
     const GpuScene& prepareScene(const LoadedScene& loaded, const Pipelines& pipes, RenderStats& stats);
     vk::DescriptorSet frameSet(const Pipelines& pipes, const gpu::Image& lut);
-    // Writes the frame's lights into lightBuffer (growing it) and returns how many there are.
-    int uploadLights(const LoadedScene& loaded);
+    // Writes the frame's lights into lightBuffer (growing it), renders their shadow maps from
+    // `draws`, and returns how many lights there are.
+    int prepareLights(const LoadedScene& loaded, const Pipelines& pipes, std::span<const Draw> draws,
+                      RenderStats& stats);
     const gpu::Buffer& readbackFor(int slot, vk::Extent2D extent);
     // Records and submits one view of the frame into `slot`, waits for the device.
     void renderView(const LoadedScene& loaded, const Pipelines& pipes, const shader::FrameUniforms& uniforms,
@@ -117,6 +126,7 @@ shader::FrameUniforms frameUniforms(const LoadedScene& loaded, const CameraMatri
                   needsBrdfTable(r) ? 1 : 0, 0, 0};
     u.background = r.backgroundColor;
     u.depthRange = {cam.nearPlane, cam.farPlane, 0.0f, 0.0f};
+    u.shadow = {r.shadowSoftness, float(r.shadowMapSize), 0.0f, 0.0f};
     for (int i = 0; i < 9; ++i) u.sh[i] = env.sh[i];
     return u;
 }
@@ -215,13 +225,13 @@ const GpuScene& Renderer::Impl::prepareScene(const LoadedScene& loaded, const Pi
 
 vk::DescriptorSet Renderer::Impl::frameSet(const Pipelines& pipes, const gpu::Image& lutImage) {
     const GpuEnvironment& env = *environment;
-    const auto wanted = std::tuple{&env, &pipes, &lutImage, *lightBuffer.buffer};
+    const auto wanted = std::tuple{&env, &pipes, &lutImage, *lightBuffer.buffer, shadowMaps->view()};
     if (frameSets && frameSetFor == wanted) return *(*frameSets)[0];
     frameSets.reset();
     if (!*framePool) {
         const std::array sizes = {vk::DescriptorPoolSize{vk::DescriptorType::eUniformBuffer, 1},
-                                  vk::DescriptorPoolSize{vk::DescriptorType::eCombinedImageSampler, 3},
-                                  vk::DescriptorPoolSize{vk::DescriptorType::eStorageBuffer, 1}};
+                                  vk::DescriptorPoolSize{vk::DescriptorType::eCombinedImageSampler, 4},
+                                  vk::DescriptorPoolSize{vk::DescriptorType::eStorageBuffer, 2}};
         framePool = ctx.device().createDescriptorPool({.flags = vk::DescriptorPoolCreateFlagBits::eFreeDescriptorSet,
                                                        .maxSets = 1,
                                                        .poolSizeCount = uint32_t(sizes.size()),
@@ -241,6 +251,10 @@ vk::DescriptorSet Renderer::Impl::frameSet(const Pipelines& pipes, const gpu::Im
     const vk::DescriptorImageInfo prefilteredInfo{.sampler = *env.sampler,
                                                   .imageView = env.prefiltered ? *env.prefiltered->view : *env.radiance.view,
                                                   .imageLayout = vk::ImageLayout::eShaderReadOnlyOptimal};
+    const vk::DescriptorImageInfo shadowInfo{.sampler = shadowMaps->sampler(),
+                                             .imageView = shadowMaps->view(),
+                                             .imageLayout = vk::ImageLayout::eShaderReadOnlyOptimal};
+    const vk::DescriptorBufferInfo shadowViewsInfo{.buffer = shadowMaps->viewBuffer(), .range = VK_WHOLE_SIZE};
     const vk::DescriptorImageInfo lutInfo{.sampler = *defaults.clampSampler,
                                           .imageView = *lutImage.view,
                                           .imageLayout = vk::ImageLayout::eShaderReadOnlyOptimal};
@@ -254,14 +268,38 @@ vk::DescriptorSet Renderer::Impl::frameSet(const Pipelines& pipes, const gpu::Im
          vk::WriteDescriptorSet{.dstSet = set, .dstBinding = Bindings::kBrdfLut, .descriptorCount = 1,
                                 .descriptorType = vk::DescriptorType::eCombinedImageSampler, .pImageInfo = &lutInfo},
          vk::WriteDescriptorSet{.dstSet = set, .dstBinding = Bindings::kLights, .descriptorCount = 1,
-                                .descriptorType = vk::DescriptorType::eStorageBuffer, .pBufferInfo = &lightInfo}},
+                                .descriptorType = vk::DescriptorType::eStorageBuffer, .pBufferInfo = &lightInfo},
+         vk::WriteDescriptorSet{.dstSet = set, .dstBinding = Bindings::kShadowMap, .descriptorCount = 1,
+                                .descriptorType = vk::DescriptorType::eCombinedImageSampler, .pImageInfo = &shadowInfo},
+         vk::WriteDescriptorSet{.dstSet = set, .dstBinding = Bindings::kShadowViews, .descriptorCount = 1,
+                                .descriptorType = vk::DescriptorType::eStorageBuffer, .pBufferInfo = &shadowViewsInfo}},
         {});
     frameSetFor = wanted;
     return set;
 }
 
-int Renderer::Impl::uploadLights(const LoadedScene& loaded) {
-    const std::vector<shader::GpuLight> lights = frameLights(loaded);
+int Renderer::Impl::prepareLights(const LoadedScene& loaded, const Pipelines& pipes, std::span<const Draw> draws,
+                                  RenderStats& stats) {
+    StageTimer timer(stats, "shadows");
+    const RenderSettings& r = loaded.scene.render;
+    std::vector<shader::GpuLight> lights = frameLights(loaded);
+    glm::vec3 lo, hi;
+    ShadowPlan plan;
+    if (r.shadows && sceneBounds(loaded, lo, hi))
+        plan = planShadowViews(lights, lo, hi, r.shadowMapSize, r.shadowSoftness);
+    else
+        disableShadows(lights);
+    if (plan.unshadowedLights > 0 && plan.unshadowedLights != warnedUnshadowed)
+        log::warn(std::to_string(plan.unshadowedLights) + " light(s) cast no shadow: the first lights used all " +
+                  std::to_string(shader::kMaxShadowLayers) + " shadow-map layers (a point light takes 6)");
+    warnedUnshadowed = plan.unshadowedLights;
+    if (!shadowMaps) shadowMaps = std::make_unique<ShadowMaps>(ctx);
+    auto& depthPipes = shadowPipelines[&pipes];
+    if (!plan.views.empty() && !depthPipes) depthPipes = std::make_unique<ShadowPipelines>(ctx, pipes);
+    const vk::ImageView before = shadowMaps->view();
+    shadowMaps->render(ctx, depthPipes.get(), *pipes.layout, draws, plan.views, r.shadowMapSize);
+    if (shadowMaps->view() != before) frameSets.reset();  // points at the old image
+    stats.shadowLayers = int(plan.views.size());
     // At least one element: a storage buffer binding may not be empty.
     const vk::DeviceSize bytes = std::max<size_t>(lights.size(), 1) * sizeof(shader::GpuLight);
     if (lightBuffer.size < bytes) {
@@ -321,8 +359,8 @@ Renderer::Pixels Renderer::Impl::renderFrame(const LoadedScene& loaded, std::spa
     pipelineTimer.stop();
     const GpuScene& gpuScene = prepareScene(loaded, pipes, stats);
     const CameraMatrices cam = computeCamera(loaded, float(r.width) / float(r.height));
-    const int lightCount = uploadLights(loaded);
     const std::vector<Draw> draws = sortedDraws(gpuScene, cam);
+    const int lightCount = prepareLights(loaded, pipes, draws, stats);
 
     const float* pixels = nullptr;
     for (DebugView view : views) {

@@ -21,7 +21,7 @@ shader::GpuLight toGpu(const LightDesc& light) {
     g.directionRange = glm::vec4(light.direction, 0.0f);
     g.colorR0 = glm::vec4(light.color * light.intensity, light.r0);
     g.cone = {std::cos(glm::radians(light.innerConeDeg)), std::cos(glm::radians(light.outerConeDeg)),
-              float(shader::kFalloffThesis), 0.0f};
+              float(shader::kFalloffThesis), light.castsShadow ? 0.0f : -1.0f};
     return g;
 }
 

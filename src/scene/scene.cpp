@@ -23,17 +23,22 @@ void applyQualityPreset(RenderSettings& r, Quality quality) {
     const bool thesis = quality == Quality::Thesis;
     r.multipleScattering = r.horizonOcclusion = r.iblDiffuse = !thesis;
     r.specularAntiAliasing = r.specularOcclusion = false;
+    r.shadows = !thesis;  // the thesis has no shadows
+    r.shadowSoftness = 1.5f;
     switch (quality) {
         case Quality::Draft:
             r.msaa = 1, r.iblSamples = 4, r.prefilterSamples = 32, r.supersample = 1;
+            r.shadowMapSize = 512;
             break;
         case Quality::Default:
         case Quality::Thesis:
             r.msaa = 4, r.iblSamples = 16, r.prefilterSamples = 64, r.supersample = 1;
+            r.shadowMapSize = 1024;
             break;
         case Quality::Final:
             // 16 shading samples per pixel carry the edges: MSAA adds nothing but time.
             r.msaa = 1, r.iblSamples = 128, r.prefilterSamples = 256, r.supersample = 4;
+            r.shadowMapSize = 2048;
             break;
     }
 }

@@ -78,6 +78,7 @@ struct LightDesc {
     float r0 = 1.0f;
     float innerConeDeg = 0.0f, outerConeDeg = 45.0f;
     bool enabled = true;
+    bool castsShadow = true;  // with render.shadows: a shadow map (docs/shading.md, Shadows)
 };
 
 enum class EnvironmentKind {
@@ -148,6 +149,7 @@ enum class DebugView {
     SpecularOcclusion = shader::kViewSpecularOcclusion,
     EnergyCompensation = shader::kViewEnergyCompensation,
     AaRoughness = shader::kViewAaRoughness,
+    Shadow = shader::kViewShadow,
 };
 
 // render.quality: a bundle of defaults (docs/shading.md, Quality presets); keys given beside it win.
@@ -179,6 +181,12 @@ struct RenderSettings {
     bool specularAntiAliasing = false;  // roughness widened by normal variance (Tokuyoshi & Kaplanyan 2019, Toksvig 2004)
     bool specularOcclusion = false;     // occlusion texture → specular (Lagarde & de Rousiers 2014)
     bool horizonOcclusion = true;       // normal-mapped reflections below the geometric horizon
+    // Shadow maps for punctual lights (docs/shading.md, Shadows): one square depth layer per
+    // directional or narrow spot light, six per point light; PCF over a disc of `shadowSoftness`
+    // shadow-map texels.
+    bool shadows = true;
+    int shadowMapSize = 1024;
+    float shadowSoftness = 1.5f;
 };
 
 // The work of one frame in shaded samples: pixels × supersample² × (importance IBL: samples).

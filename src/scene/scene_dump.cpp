@@ -84,7 +84,8 @@ json lightToJson(const LightDesc& l) {
     json j = {{"type", enumName(lightTypeNames(), l.type)},
               {"color", vec(l.color)},
               {"intensity", num(l.intensity)},
-              {"enabled", l.enabled}};
+              {"enabled", l.enabled},
+              {"shadow", l.castsShadow}};
     if (l.type != LightType::Directional) {
         j["position"] = vec(l.position);
         j["r0"] = num(l.r0);
@@ -187,6 +188,9 @@ json renderToJson(const RenderSettings& r) {
     unlessPreset("specularAntiAliasing", r.specularAntiAliasing, preset.specularAntiAliasing);
     unlessPreset("specularOcclusion", r.specularOcclusion, preset.specularOcclusion);
     unlessPreset("horizonOcclusion", r.horizonOcclusion, preset.horizonOcclusion);
+    unlessPreset("shadows", r.shadows, preset.shadows);
+    unlessPreset("shadowMapSize", r.shadowMapSize, preset.shadowMapSize);
+    unlessPreset("shadowSoftness", r.shadowSoftness, preset.shadowSoftness);
     switch (r.background) {
         case BackgroundKind::Environment: j["background"] = "environment"; break;
         case BackgroundKind::Transparent: j["background"] = "transparent"; break;

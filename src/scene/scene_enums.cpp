@@ -51,7 +51,8 @@ const EnumTable<DebugView>& debugViewNames() {
         {DebugView::Ambient, "ambient"},     {DebugView::Depth, "depth"},
         {DebugView::SpecularOcclusion, "specular-occlusion"},
         {DebugView::EnergyCompensation, "energy-compensation"},
-        {DebugView::AaRoughness, "aa-roughness"}};
+        {DebugView::AaRoughness, "aa-roughness"},
+        {DebugView::Shadow, "shadow"}};
     return t;
 }
 

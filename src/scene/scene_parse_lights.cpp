@@ -9,7 +9,7 @@ namespace {
 
 const std::vector<std::string> kLightKeys = {"type",      "position",  "direction", "color",
                                              "intensity", "r0",        "innerCone", "outerCone",
-                                             "enabled"};
+                                             "enabled",   "shadow"};
 const std::vector<std::string> kEnvironmentKeys = {"type", "file", "faces", "color", "rotation",
                                                    "intensity"};
 
@@ -51,6 +51,7 @@ LightDesc parseLight(ParseContext& ctx, const json& v, const std::string& ptr) {
                 "innerCone must not exceed outerCone (" + std::to_string(l.innerConeDeg) + " > " +
                     std::to_string(l.outerConeDeg) + " degrees)");
     r.boolean("enabled", l.enabled);
+    r.boolean("shadow", l.castsShadow);
     return l;
 }
 

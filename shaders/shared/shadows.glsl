@@ -1,0 +1,50 @@
+// Shadow-map lookup (GLSL only: it samples textures). The layers and their projections come
+// from src/scene/shadow_views.cpp; docs/shading.md (Shadows) gives the bias and filter choices.
+// The including shader declares `shadowMap` (sampler2DArrayShadow) and `shadowViews[]`.
+#ifndef PBR_SHADOWS_GLSL
+#define PBR_SHADOWS_GLSL
+
+#include "shared/gpu_types.h"
+
+// The cube face (layer offset +X −X +Y −Y +Z −Z) whose frustum holds direction d from the light.
+int shadowCubeFace(vec3 d) {
+    vec3 a = abs(d);
+    if (a.x >= a.y && a.x >= a.z) return d.x > 0.0 ? 0 : 1;
+    if (a.y >= a.z) return d.y > 0.0 ? 2 : 3;
+    return d.z > 0.0 ? 4 : 5;
+}
+
+// Fraction of light `light` that reaches p (1 = lit), by percentage-closer filtering of its
+// shadow layer: a 4×4 grid of bilinear comparisons spread over `pcfRadius` texels. The receiver
+// moves off its surface along the geometric normal `ng` by one texel's world size (normal-offset
+// bias: no acne at grazing light, and peter-panning stays under a texel); the depth pass adds a
+// slope-scaled bias of its own.
+float shadowVisibility(GpuLight light, vec3 p, vec3 ng, float pcfRadius, float mapSize) {
+    int first = int(light.cone.w);
+    if (first < 0) return 1.0;
+    bool cube = shadowViews[first].params.z != 0.0;
+    int layer = cube ? first + shadowCubeFace(p - light.positionType.xyz) : first;
+    ShadowView view = shadowViews[layer];
+    vec4 clip = view.viewProj * vec4(p, 1.0);
+    float texel = int(view.params.x) == kShadowPerspective ? view.params.y * clip.w : view.params.y;
+    vec3 receiver = p + ng * texel;
+    if (cube) {  // the offset may cross into the next face
+        layer = first + shadowCubeFace(receiver - light.positionType.xyz);
+        view = shadowViews[layer];
+    }
+    clip = view.viewProj * vec4(receiver, 1.0);
+    if (clip.w <= 0.0) return 1.0;
+    vec3 ndc = clip.xyz / clip.w;
+    if (any(greaterThan(abs(ndc.xy), vec2(1.0))) || ndc.z > 1.0) return 1.0;  // outside the light's view
+    vec2 uv = ndc.xy * 0.5 + 0.5;
+    float spacing = pcfRadius / (1.5 * mapSize);
+    float lit = 0.0;
+    for (int j = 0; j < 4; ++j)
+        for (int i = 0; i < 4; ++i) {
+            vec2 offset = (vec2(i, j) - 1.5) * spacing;
+            lit += texture(shadowMap, vec4(uv + offset, float(layer), ndc.z));
+        }
+    return lit / 16.0;
+}
+
+#endif

@@ -1,0 +1,127 @@
+#include "render/shadow_pass.h"
+
+#include <cstring>
+
+#include "core/error.h"
+
+#include "gpu/pipeline.h"
+#include "shadow.vert.spv.h"
+#include "shadow_mask.frag.spv.h"
+
+namespace pbr {
+static_assert(sizeof(shader::ShadowView) == 80, "std430 layout of ShadowView");
+
+namespace {
+
+// Slope-scaled bias in the depth pass, on top of the receiver's normal offset (shadows.glsl):
+// the offset handles surfaces facing the light, the slope term the steep ones.
+constexpr float kDepthBiasSlope = 1.5f;
+constexpr float kDepthBiasConstant = 1.0f;
+
+gpu::GraphicsPipelineDesc depthOnly(const Pipelines& forward) {
+    gpu::GraphicsPipelineDesc desc;
+    desc.vertexSpirv = shadow_vert_spv;
+    desc.layout = *forward.layout;
+    desc.bindings = {{0, sizeof(Vertex), vk::VertexInputRate::eVertex}};
+    desc.attributes = {{0, 0, vk::Format::eR32G32B32Sfloat, uint32_t(offsetof(Vertex, position))},
+                       {3, 0, vk::Format::eR32G32Sfloat, uint32_t(offsetof(Vertex, uv0))},
+                       {4, 0, vk::Format::eR32G32Sfloat, uint32_t(offsetof(Vertex, uv1))},
+                       {5, 0, vk::Format::eR32G32B32A32Sfloat, uint32_t(offsetof(Vertex, color))}};
+    desc.colorFormat = vk::Format::eUndefined;
+    desc.depthFormat = kShadowFormat;
+    // Both faces cast: open and single-sided meshes still block light, and the bias, not the
+    // culling, keeps surfaces from shadowing themselves.
+    desc.cullMode = vk::CullModeFlagBits::eNone;
+    desc.depthBiasConstant = kDepthBiasConstant;
+    desc.depthBiasSlope = kDepthBiasSlope;
+    return desc;
+}
+
+}  // namespace
+
+ShadowPipelines::ShadowPipelines(const gpu::Context& ctx, const Pipelines& forward) {
+    gpu::GraphicsPipelineDesc desc = depthOnly(forward);
+    opaque = gpu::createGraphicsPipeline(ctx.device(), desc);
+    desc.fragmentSpirv = shadow_mask_frag_spv;
+    masked = gpu::createGraphicsPipeline(ctx.device(), desc);
+}
+
+ShadowMaps::ShadowMaps(const gpu::Context& ctx) {
+    sampler_ = ctx.device().createSampler({.magFilter = vk::Filter::eLinear,
+                                           .minFilter = vk::Filter::eLinear,
+                                           .mipmapMode = vk::SamplerMipmapMode::eNearest,
+                                           .addressModeU = vk::SamplerAddressMode::eClampToEdge,
+                                           .addressModeV = vk::SamplerAddressMode::eClampToEdge,
+                                           .addressModeW = vk::SamplerAddressMode::eClampToEdge,
+                                           .compareEnable = true,
+                                           .compareOp = vk::CompareOp::eLessOrEqual,
+                                           .maxLod = 0.0f,
+                                           .borderColor = vk::BorderColor::eFloatOpaqueWhite});
+    views_ = gpu::createHostBuffer(ctx, sizeof(shader::ShadowView) * shader::kMaxShadowLayers,
+                                   vk::BufferUsageFlagBits::eStorageBuffer);
+}
+
+void ShadowMaps::useImage(const gpu::Context& ctx, int size, int layers) {
+    if (size == size_ && layers == layers_) return;
+    placeholderReady_ = false;
+    layerViews_.clear();
+    image_ = gpu::createImage(ctx, {.format = kShadowFormat,
+                                    .extent = {uint32_t(size), uint32_t(size)},
+                                    .arrayLayers = uint32_t(layers),
+                                    .usage = vk::ImageUsageFlagBits::eDepthStencilAttachment |
+                                             vk::ImageUsageFlagBits::eSampled,
+                                    .aspect = vk::ImageAspectFlagBits::eDepth});
+    for (int layer = 0; layer < layers; ++layer)
+        layerViews_.push_back(ctx.device().createImageView(
+            {.image = *image_.image,
+             .viewType = vk::ImageViewType::e2D,
+             .format = kShadowFormat,
+             .subresourceRange = {vk::ImageAspectFlagBits::eDepth, 0, 1, uint32_t(layer), 1}}));
+    size_ = size;
+    layers_ = layers;
+}
+
+void ShadowMaps::render(gpu::Context& ctx, const ShadowPipelines* pipes, vk::PipelineLayout layout,
+                        std::span<const Draw> draws, std::span<const shader::ShadowView> views, int mapSize) {
+    PBR_CHECK(views.size() <= size_t(shader::kMaxShadowLayers), "too many shadow layers");
+    if (views.empty() && placeholderReady_) return;
+    PBR_CHECK(views.empty() || pipes, "shadow layers without depth pipelines");
+    const int size = views.empty() ? 1 : mapSize;
+    useImage(ctx, size, std::max<int>(int(views.size()), 1));
+    if (!views.empty()) std::memcpy(views_.mapped, views.data(), views.size_bytes());
+    const vk::Extent2D extent{uint32_t(size), uint32_t(size)};
+    ctx.submitAndWait([&](const vk::raii::CommandBuffer& cmd) {
+        gpu::transition(cmd, image_, vk::ImageLayout::eUndefined, vk::ImageLayout::eDepthAttachmentOptimal,
+                        vk::ImageAspectFlagBits::eDepth);
+        for (int layer = 0; layer < layers_; ++layer) {
+            const vk::RenderingAttachmentInfo depth{.imageView = *layerViews_[size_t(layer)],
+                                                    .imageLayout = vk::ImageLayout::eDepthAttachmentOptimal,
+                                                    .loadOp = vk::AttachmentLoadOp::eClear,
+                                                    .storeOp = vk::AttachmentStoreOp::eStore,
+                                                    .clearValue = vk::ClearValue{.depthStencil = {1.0f, 0}}};
+            cmd.beginRendering({.renderArea = {{0, 0}, extent}, .layerCount = 1, .pDepthAttachment = &depth});
+            if (size_t(layer) < views.size()) {
+                cmd.setViewport(0, vk::Viewport{0.0f, 0.0f, float(size), float(size), 0.0f, 1.0f});
+                cmd.setScissor(0, vk::Rect2D{{0, 0}, extent});
+                vk::Pipeline bound{};
+                for (const Draw& d : draws) {
+                    if (d.blend) continue;
+                    const vk::Pipeline wanted = d.masked ? *pipes->masked : *pipes->opaque;
+                    if (wanted != bound) cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, bound = wanted);
+                    if (d.masked) cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, layout, 1, {d.material}, {});
+                    const DrawConstants constants{d.constants.model, views[size_t(layer)].viewProj};
+                    cmd.pushConstants<DrawConstants>(layout, vk::ShaderStageFlagBits::eVertex, 0, constants);
+                    cmd.bindVertexBuffers(0, {d.vertices}, {vk::DeviceSize(0)});
+                    cmd.bindIndexBuffer(d.indices, 0, vk::IndexType::eUint32);
+                    cmd.drawIndexed(d.indexCount, 1, 0, 0, 0);
+                }
+            }
+            cmd.endRendering();
+        }
+        gpu::transition(cmd, image_, vk::ImageLayout::eDepthAttachmentOptimal,
+                        vk::ImageLayout::eShaderReadOnlyOptimal, vk::ImageAspectFlagBits::eDepth);
+    });
+    placeholderReady_ = views.empty();
+}
+
+}  // namespace pbr

@@ -1,0 +1,52 @@
+// The shadow maps of a frame on the device: one depth-array image with a layer per shadow view
+// (src/scene/shadow_views.h), its projections in a storage buffer, and the depth-only pipelines
+// that fill it. Recorded once per frame before the forward pass (supersampled tiles and extra
+// views reuse it); the image is kept while the size and layer count stay the same.
+#pragma once
+
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "gpu/resources.h"
+#include "render/gpu_scene.h"
+#include "render/pipelines.h"
+#include "shared/gpu_types.h"
+
+namespace pbr {
+
+constexpr vk::Format kShadowFormat = vk::Format::eD32Sfloat;
+
+// Depth-only pipelines, built on the forward pass's layout so the masked one reads the material
+// set. Push constants reuse DrawConstants' 128 bytes as {model, light view-projection}.
+struct ShadowPipelines {
+    ShadowPipelines(const gpu::Context& ctx, const Pipelines& forward);
+    vk::raii::Pipeline opaque = nullptr;  // no fragment stage
+    vk::raii::Pipeline masked = nullptr;  // alpha-mask discard (shadow_mask.frag)
+};
+
+class ShadowMaps {
+public:
+    explicit ShadowMaps(const gpu::Context& ctx);
+
+    // Fills the layers of `views` from `draws` (blended draws cast no shadow) and leaves the
+    // image ready for sampling. With no views it binds a one-texel placeholder nothing reads.
+    void render(gpu::Context& ctx, const ShadowPipelines* pipes, vk::PipelineLayout layout, std::span<const Draw> draws,
+                std::span<const shader::ShadowView> views, int mapSize);
+
+    vk::ImageView view() const { return *image_.view; }
+    vk::Sampler sampler() const { return *sampler_; }
+    vk::Buffer viewBuffer() const { return *views_.buffer; }
+
+private:
+    void useImage(const gpu::Context& ctx, int size, int layers);
+
+    gpu::Image image_;
+    std::vector<vk::raii::ImageView> layerViews_;  // one 2D view per layer, for rendering
+    vk::raii::Sampler sampler_ = nullptr;          // bilinear depth comparison (2×2 PCF per tap)
+    gpu::Buffer views_;                             // kMaxShadowLayers ShadowView
+    int size_ = 0, layers_ = 0;
+    bool placeholderReady_ = false;  // the 1-texel placeholder is cleared and readable
+};
+
+}  // namespace pbr
