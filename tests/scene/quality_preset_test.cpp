@@ -20,7 +20,8 @@ TEST(QualityPreset, DefaultIsWhatAnUnconfiguredSceneGets) {
     EXPECT_EQ(named.iblSamples, plain.iblSamples);
     EXPECT_EQ(named.prefilterSamples, plain.prefilterSamples);
     EXPECT_EQ(named.supersample, 1);
-    EXPECT_TRUE(named.multipleScattering && named.horizonOcclusion && named.iblDiffuse);
+    EXPECT_TRUE(named.multipleScattering && named.horizonOcclusion && named.iblDiffuse && named.shadows);
+    EXPECT_EQ(named.shadowMapSize, plain.shadowMapSize);
     EXPECT_FALSE(named.specularAntiAliasing || named.specularOcclusion) << "opt-in: measured worse (docs/shading.md)";
 }
 
@@ -33,12 +34,14 @@ TEST(QualityPreset, DraftAndFinalTradeTimeForFidelity) {
     EXPECT_GT(final.iblSamples, 16);
     EXPECT_GT(final.prefilterSamples, 64);
     EXPECT_TRUE(final.multipleScattering);
+    EXPECT_LT(draft.shadowMapSize, renderOf("{}").shadowMapSize);
+    EXPECT_GT(final.shadowMapSize, renderOf("{}").shadowMapSize);
 }
 
 TEST(QualityPreset, ThesisTurnsEveryAddedTermOff) {
     const RenderSettings t = renderOf(R"({"quality": "thesis"})");
     EXPECT_FALSE(t.multipleScattering || t.specularAntiAliasing || t.specularOcclusion || t.horizonOcclusion ||
-                 t.iblDiffuse);
+                 t.iblDiffuse || t.shadows);
     EXPECT_EQ(t.supersample, 1);
 }
 
@@ -51,7 +54,8 @@ TEST(QualityPreset, KeysBesideItWinWhateverTheirOrder) {
 
 TEST(QualityPreset, DumpKeepsThePresetAndItsChanges) {
     const RenderSettings original =
-        renderOf(R"({"quality": "final", "samples": 8, "horizonOcclusion": false, "specularOcclusion": true})");
+        renderOf(R"({"quality": "final", "samples": 8, "horizonOcclusion": false, "specularOcclusion": true,
+                     "shadowSoftness": 3})");
     Scene scene;
     scene.render = original;
     const json dumped = sceneToJson(scene);
@@ -63,6 +67,8 @@ TEST(QualityPreset, DumpKeepsThePresetAndItsChanges) {
     EXPECT_EQ(back.iblSamples, 8);
     EXPECT_FALSE(back.horizonOcclusion);
     EXPECT_TRUE(back.specularOcclusion);
+    EXPECT_EQ(back.shadowSoftness, 3.0f);
+    EXPECT_EQ(back.shadowMapSize, 2048) << "final's, from the preset";
 }
 
 TEST(QualityPreset, MisspelledPresetSuggestsTheRightOne) {

@@ -1,0 +1,132 @@
+// Shadows against geometry worked out in the test: a unit sphere floating over a floor, seen
+// from above. For every pixel that sees the floor, the test intersects the segment from the floor
+// point toward the light (a ray for a directional light) with the exact sphere: if it passes
+// through the sphere the point is in shadow, else it is lit. Pixels within `kMargin` world units
+// of the shadow's boundary (the PCF penumbra plus the biases) are not judged. The render with
+// shadows is compared with the same render without them: a lit pixel must be unchanged and a
+// shadowed one black (no IBL, no ambient, black environment, so direct light is all there is).
+//
+// The cases cover each kind of shadow view (src/scene/shadow_views.h): the orthographic view of a
+// directional light, a spot light's single perspective layer, a point light's cube with the
+// shadow inside one face, and a low point light whose shadow spreads over three faces.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "render_test_util.h"
+
+namespace {
+
+using namespace pbr::test;
+
+constexpr float kSphereHeight = 1.5f;  // centre above the floor y = 0
+constexpr double kMargin = 0.06;       // world units around the shadow's edge left unjudged
+constexpr int kSize = 160;
+
+struct ShadowCase {
+    const char* name;
+    pbr::LightDesc light;
+};
+
+pbr::LightDesc light(pbr::LightType type, glm::vec3 position, glm::vec3 direction, float outerDeg = 45.0f) {
+    pbr::LightDesc l;
+    l.type = type;
+    l.position = position;
+    l.direction = glm::normalize(direction);
+    l.intensity = 2.0f;
+    l.r0 = 3.0f;
+    l.innerConeDeg = outerDeg * 0.9f;
+    l.outerConeDeg = outerDeg;
+    return l;
+}
+
+pbr::Scene floorScene(const pbr::LightDesc& l) {
+    pbr::Scene scene = darkSphereScene(kSize);
+    pbr::ModelDesc floor;
+    floor.builtin = "plane";
+    floor.transform.scale = glm::vec3(6.0f);
+    scene.models[0].transform.translation = {0.0f, kSphereHeight, 0.0f};
+    scene.models.push_back(floor);
+    scene.camera.position = {0.3f, 11.0f, 0.2f};
+    scene.camera.target = {0.0f, 0.0f, 0.0f};
+    scene.camera.up = {0.0f, 0.0f, -1.0f};
+    scene.camera.fovDeg = 50.0f;
+    scene.lights = {l};
+    return scene;
+}
+
+// Signed distance between the sphere's surface and the path from p toward the light: < 0 when
+// the path passes through the sphere (p is shadowed).
+double pathClearance(const pbr::LightDesc& l, glm::dvec3 p) {
+    const glm::dvec3 centre(0.0, kSphereHeight, 0.0);
+    glm::dvec3 dir;
+    double length;
+    if (l.type == pbr::LightType::Directional) {
+        dir = -glm::normalize(glm::dvec3(l.direction));
+        length = 1e9;
+    } else {
+        dir = glm::dvec3(l.position) - p;
+        length = glm::length(dir);
+        dir /= length;
+    }
+    const double t = std::clamp(glm::dot(centre - p, dir), 0.0, length);
+    return glm::distance(p + dir * t, centre) - 1.0;
+}
+
+class ShadowGeometry : public ::testing::TestWithParam<ShadowCase> {};
+
+TEST_P(ShadowGeometry, FloorIsDarkExactlyWhereTheSphereBlocksTheLight) {
+    const ShadowCase& c = GetParam();
+    pbr::Scene scene = floorScene(c.light);
+    const pbr::Image shadowed = render(scene);
+    scene.render.shadows = false;
+    const pbr::Image unshadowed = render(scene);
+    const pbr::CameraMatrices cam = cameraOf(scene, kSize, kSize);
+    int inShadow = 0, lit = 0, bad = 0;
+    for (int y = 0; y < kSize; ++y)
+        for (int x = 0; x < kSize; ++x) {
+            if (sphereHit(cam, x, y, kSize, kSize, glm::vec3(0.0f, kSphereHeight, 0.0f))) continue;
+            const Ray ray = pixelRay(cam, x, y, kSize, kSize);
+            if (ray.dir.y >= 0.0f) continue;
+            const glm::dvec3 o(ray.origin), d(ray.dir);
+            const glm::dvec3 p = o - d * (o.y / d.y);
+            if (std::abs(p.x) > 5.8 || std::abs(p.z) > 5.8) continue;
+            const double without = pixel(unshadowed, x, y).g, with = pixel(shadowed, x, y).g;
+            if (without < 1e-4) continue;  // outside a spot's cone: nothing to shadow
+            const double clearance = pathClearance(c.light, p);
+            if (std::abs(clearance) < kMargin) continue;
+            const bool expectShadow = clearance < 0.0;
+            const bool ok = expectShadow ? with <= 0.01 * without : std::abs(with - without) <= 1e-5 * without;
+            (expectShadow ? inShadow : lit)++;
+            if (!ok && ++bad <= 5)
+                ADD_FAILURE() << c.name << " pixel " << x << "," << y << " (floor " << p.x << ", " << p.z << "): "
+                              << (expectShadow ? "should be in shadow" : "should be lit") << ", got " << with
+                              << " of " << without << " (clearance " << clearance << ")";
+        }
+    std::printf("[shadow geometry] %s: %d shadowed and %d lit floor pixels judged, %d wrong\n", c.name, inShadow, lit,
+                bad);
+    EXPECT_GT(inShadow, 400) << "the shadow must be on the floor and in view";
+    EXPECT_GT(lit, 2000);
+    EXPECT_EQ(bad, 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Lights, ShadowGeometry,
+    ::testing::Values(
+        ShadowCase{"Directional", light(pbr::LightType::Directional, {}, {-1.2f, -1.0f, 0.5f})},
+        ShadowCase{"Spot", light(pbr::LightType::Spot, {1.5f, 5.0f, -1.0f}, {-1.5f, -4.0f, 1.0f}, 40.0f)},
+        ShadowCase{"PointAbove", light(pbr::LightType::Point, {0.8f, 4.5f, 0.6f}, {0, -1, 0})},
+        ShadowCase{"PointLowAcrossCubeFaces", light(pbr::LightType::Point, {2.2f, 1.9f, 0.3f}, {0, -1, 0})}),
+    [](const auto& p) { return std::string(p.param.name); });
+
+// lights[].shadow false: that light alone casts none, the render equals one without shadows.
+TEST(ShadowSwitches, ALightWithShadowOffCastsNone) {
+    pbr::Scene scene = floorScene(light(pbr::LightType::Point, {0.8f, 4.5f, 0.6f}, {0, -1, 0}));
+    scene.lights[0].castsShadow = false;
+    const pbr::Image perLightOff = render(scene);
+    scene.lights[0].castsShadow = true;
+    scene.render.shadows = false;
+    EXPECT_TRUE(bitIdentical(perLightOff, render(scene)));
+}
+
+}  // namespace
