@@ -161,18 +161,19 @@ void main() {
         // a shadow (the depth test would agree), without them the thesis's shading is kept.
         bool selfShadowed = lights[i].cone.w >= 0.0 && dot(s.ng, l) <= 0.0;
         if (selfShadowed && i == 0) firstShadow = 0.0;
-        if (NoL <= 0.0 || selfShadowed) continue;
-        if (max(radiance.r, max(radiance.g, radiance.b)) <= 0.0) continue;  // outside a cone or range
-        float visibility = shadowVisibility(lights[i], inWorldPos, s.ng, frame.shadow.x, frame.shadow.y);
-        if (i == 0) firstShadow = visibility;
-        if (visibility <= 0.0) continue;
-        radiance *= visibility;
+        if (NoL <= 0.0) continue;
         vec3 h = normalize(l + v);
         float NoH = max(dot(n, h), 0.0), VoH = max(dot(v, h), 0.0);
         vec3 F = F_SchlickSG(f0, VoH);
         float D = D_GGX(NoH, alphaR);
         float G = G_Smith(NoL, NoV, kPunctual(roughness));
         if (i == 0) { firstF = F; firstD = D; firstG = G; }
+        if (selfShadowed) continue;
+        if (max(radiance.r, max(radiance.g, radiance.b)) <= 0.0) continue;  // outside a cone or range
+        float visibility = shadowVisibility(lights[i], inWorldPos, s.ng, l, frame.shadow.x, frame.shadow.y);
+        if (i == 0) firstShadow = visibility;
+        if (visibility <= 0.0) continue;
+        radiance *= visibility;
         directDiffuse += diffuseBrdfCoupled(s.baseColor, f0, s.metallic, NoL, NoV) * radiance * NoL;
         directSpecular += specularBrdf(F, D, G, NoL, NoV) * radiance * NoL;
     }

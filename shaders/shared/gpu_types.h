@@ -49,7 +49,8 @@ PBR_CONST int kShadowPerspective = 1;   // spot lights (one layer) and point lig
 struct ShadowView {
     mat4 viewProj;  // world → clip, depth 0..1 (Vulkan)
     vec4 params;    // x kShadow*, y texel size: world units (orthographic) or per unit of clip w,
-                    // z 1 on the six layers of a cube (+X −X +Y −Y +Z −Z), w unused
+                    // z 1 on the six layers of a cube (+X −X +Y −Y +Z −Z),
+                    // w 1 when the layer sees no part of the scene (its depth pass is skipped)
 };
 
 struct FrameUniforms {

@@ -16,10 +16,12 @@ int shadowCubeFace(vec3 d) {
 
 // Fraction of light `light` that reaches p (1 = lit), by percentage-closer filtering of its
 // shadow layer: a 4×4 grid of bilinear comparisons spread over `pcfRadius` texels. The receiver
-// moves off its surface along the geometric normal `ng` by one texel's world size (normal-offset
-// bias: no acne at grazing light, and peter-panning stays under a texel); the depth pass adds a
+// moves off its surface along the geometric normal `ng` (normal-offset bias) by the filter's
+// footprint, 1 + pcfRadius texels of world size, scaled by sin θ of the light's incidence: the
+// taps far from the centre see the tilted surface's own depth, which a constant bias would not
+// cover at grazing light, while at normal incidence nothing moves. The depth pass adds a
 // slope-scaled bias of its own.
-float shadowVisibility(GpuLight light, vec3 p, vec3 ng, float pcfRadius, float mapSize) {
+float shadowVisibility(GpuLight light, vec3 p, vec3 ng, vec3 l, float pcfRadius, float mapSize) {
     int first = int(light.cone.w);
     if (first < 0) return 1.0;
     bool cube = shadowViews[first].params.z != 0.0;
@@ -27,7 +29,9 @@ float shadowVisibility(GpuLight light, vec3 p, vec3 ng, float pcfRadius, float m
     ShadowView view = shadowViews[layer];
     vec4 clip = view.viewProj * vec4(p, 1.0);
     float texel = int(view.params.x) == kShadowPerspective ? view.params.y * clip.w : view.params.y;
-    vec3 receiver = p + ng * texel;
+    float cosTheta = clamp(dot(ng, l), 0.0, 1.0);
+    float sinTheta = sqrt(1.0 - cosTheta * cosTheta);
+    vec3 receiver = p + ng * (texel * (1.0 + pcfRadius) * max(sinTheta, 0.25));
     if (cube) {  // the offset may cross into the next face
         layer = first + shadowCubeFace(receiver - light.positionType.xyz);
         view = shadowViews[layer];

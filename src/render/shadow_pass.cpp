@@ -100,7 +100,7 @@ void ShadowMaps::render(gpu::Context& ctx, const ShadowPipelines* pipes, vk::Pip
                                                     .storeOp = vk::AttachmentStoreOp::eStore,
                                                     .clearValue = vk::ClearValue{.depthStencil = {1.0f, 0}}};
             cmd.beginRendering({.renderArea = {{0, 0}, extent}, .layerCount = 1, .pDepthAttachment = &depth});
-            if (size_t(layer) < views.size()) {
+            if (size_t(layer) < views.size() && views[size_t(layer)].params.w == 0.0f) {
                 cmd.setViewport(0, vk::Viewport{0.0f, 0.0f, float(size), float(size), 0.0f, 1.0f});
                 cmd.setScissor(0, vk::Rect2D{{0, 0}, extent});
                 vk::Pipeline bound{};

@@ -26,6 +26,23 @@ void depthRange(glm::vec3 eye, glm::vec3 centre, float radius, float& nearPlane,
     nearPlane = std::max(farPlane * 1e-3f, 1e-4f);  // 32-bit float depth keeps ~1e-4 relative precision here
 }
 
+// True when the box lies wholly outside one plane of the clip volume (−w ≤ x, y ≤ w, 0 ≤ z ≤ w).
+bool boxOutsideView(const glm::mat4& viewProj, glm::vec3 lo, glm::vec3 hi) {
+    std::array<glm::vec4, 8> clip;
+    for (int corner = 0; corner < 8; ++corner)
+        clip[size_t(corner)] = viewProj * glm::vec4((corner & 1) ? hi.x : lo.x, (corner & 2) ? hi.y : lo.y,
+                                                    (corner & 4) ? hi.z : lo.z, 1.0f);
+    const auto allOutside = [&](auto outside) {
+        return std::all_of(clip.begin(), clip.end(), outside);
+    };
+    return allOutside([](const glm::vec4& c) { return c.x < -c.w; }) ||
+           allOutside([](const glm::vec4& c) { return c.x > c.w; }) ||
+           allOutside([](const glm::vec4& c) { return c.y < -c.w; }) ||
+           allOutside([](const glm::vec4& c) { return c.y > c.w; }) ||
+           allOutside([](const glm::vec4& c) { return c.z < 0.0f; }) ||
+           allOutside([](const glm::vec4& c) { return c.z > c.w; });
+}
+
 }  // namespace
 
 int shadowLayersOf(const shader::GpuLight& light) {
@@ -78,7 +95,10 @@ ShadowPlan planShadowViews(std::vector<shader::GpuLight>& lights, glm::vec3 lo, 
                                                         glm::vec3(0, -1, 0), glm::vec3(0, 0, 1), glm::vec3(0, 0, -1)};
         for (const glm::vec3& face : kFaces) {
             plan.views.push_back(perspectiveView(position, face, upFor(face), faceTanHalf, nearPlane, farPlane, mapSize));
-            plan.views.back().params.z = 1.0f;  // a cube face: the shader picks the face by direction
+            shader::ShadowView& view = plan.views.back();
+            view.params.z = 1.0f;  // a cube face: the shader picks the face by direction
+            // A face that sees none of the scene is never looked up: its depth pass is skipped.
+            view.params.w = boxOutsideView(view.viewProj, lo, hi) ? 1.0f : 0.0f;
         }
     }
     return plan;

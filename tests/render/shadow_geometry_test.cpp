@@ -1,8 +1,12 @@
 // Shadows against geometry worked out in the test: a unit sphere floating over a floor, seen
 // from above. For every pixel that sees the floor, the test intersects the segment from the floor
 // point toward the light (a ray for a directional light) with the exact sphere: if it passes
-// through the sphere the point is in shadow, else it is lit. Pixels within `kMargin` world units
-// of the shadow's boundary (the PCF penumbra plus the biases) are not judged. The render with
+// through the sphere the point is in shadow, else it is lit. Pixels closer to the shadow's
+// boundary than the filter and the bias can move it are not judged: the PCF footprint reaches
+// radius + 1 texels and the normal offset at most 1 + radius texels more (docs/shading.md,
+// Shadows), so 2 (1 + radius) texels plus half a texel of rasterisation, in world units at the
+// floor point (a texel of the directional light's view is 2R / size for the bounding sphere's
+// radius R; of a perspective view 2 · distance · tan(half angle) / size). The render with
 // shadows is compared with the same render without them: a lit pixel must be unchanged and a
 // shadowed one black (no IBL, no ambient, black environment, so direct light is all there is).
 //
@@ -20,7 +24,7 @@ namespace {
 using namespace pbr::test;
 
 constexpr float kSphereHeight = 1.5f;  // centre above the floor y = 0
-constexpr double kMargin = 0.06;       // world units around the shadow's edge left unjudged
+constexpr float kFloorHalfSize = 4.5f;
 constexpr int kSize = 160;
 
 struct ShadowCase {
@@ -44,7 +48,7 @@ pbr::Scene floorScene(const pbr::LightDesc& l) {
     pbr::Scene scene = darkSphereScene(kSize);
     pbr::ModelDesc floor;
     floor.builtin = "plane";
-    floor.transform.scale = glm::vec3(6.0f);
+    floor.transform.scale = glm::vec3(kFloorHalfSize);
     scene.models[0].transform.translation = {0.0f, kSphereHeight, 0.0f};
     scene.models.push_back(floor);
     scene.camera.position = {0.3f, 11.0f, 0.2f};
@@ -73,6 +77,23 @@ double pathClearance(const pbr::LightDesc& l, glm::dvec3 p) {
     return glm::distance(p + dir * t, centre) - 1.0;
 }
 
+// The world size of a shadow-map texel at floor point p (see the file comment).
+double texelSize(const pbr::Scene& scene, glm::dvec3 p) {
+    const double size = scene.render.shadowMapSize;
+    const pbr::LightDesc& l = scene.lights[0];
+    if (l.type == pbr::LightType::Directional) {
+        const double height = kSphereHeight + 1.0, side = 2.0 * kFloorHalfSize;  // the bounds' extent
+        const double radius = 0.5 * std::sqrt(side * side * 2.0 + height * height) * 1.01;
+        return 2.0 * radius / size;
+    }
+    // Along the view's axis: a spot's direction, or the cube face's major axis.
+    const glm::dvec3 d = p - glm::dvec3(l.position);
+    const double axial = l.type == pbr::LightType::Spot ? glm::dot(d, glm::normalize(glm::dvec3(l.direction)))
+                                                        : std::max({std::abs(d.x), std::abs(d.y), std::abs(d.z)});
+    const double tanHalf = l.type == pbr::LightType::Spot ? std::tan(glm::radians(double(l.outerConeDeg))) : 1.0;
+    return 2.0 * axial * tanHalf * 1.01 / size;
+}
+
 class ShadowGeometry : public ::testing::TestWithParam<ShadowCase> {};
 
 TEST_P(ShadowGeometry, FloorIsDarkExactlyWhereTheSphereBlocksTheLight) {
@@ -90,11 +111,12 @@ TEST_P(ShadowGeometry, FloorIsDarkExactlyWhereTheSphereBlocksTheLight) {
             if (ray.dir.y >= 0.0f) continue;
             const glm::dvec3 o(ray.origin), d(ray.dir);
             const glm::dvec3 p = o - d * (o.y / d.y);
-            if (std::abs(p.x) > 5.8 || std::abs(p.z) > 5.8) continue;
+            if (std::abs(p.x) > kFloorHalfSize - 0.2 || std::abs(p.z) > kFloorHalfSize - 0.2) continue;
             const double without = pixel(unshadowed, x, y).g, with = pixel(shadowed, x, y).g;
             if (without < 1e-4) continue;  // outside a spot's cone: nothing to shadow
             const double clearance = pathClearance(c.light, p);
-            if (std::abs(clearance) < kMargin) continue;
+            const double margin = (2.0 * (1.0 + scene.render.shadowSoftness) + 0.5) * texelSize(scene, p);
+            if (std::abs(clearance) < margin) continue;
             const bool expectShadow = clearance < 0.0;
             const bool ok = expectShadow ? with <= 0.01 * without : std::abs(with - without) <= 1e-5 * without;
             (expectShadow ? inShadow : lit)++;

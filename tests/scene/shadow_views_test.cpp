@@ -93,6 +93,18 @@ TEST(ShadowViews, LightsPastTheLayerBudgetAndLightsWithShadowOffGetNone) {
     for (const GpuLight& l : lights) EXPECT_EQ(l.cone.w, -1.0f);
 }
 
+// A point light beside the bounds: the faces looking away see nothing and are marked empty,
+// the faces toward the bounds are not.
+TEST(ShadowViews, CubeFacesThatSeeNoneOfTheSceneAreMarkedEmpty) {
+    std::vector<GpuLight> lights = {makeLight(pbr::shader::kLightPoint, {10, 1, 0}, {0, -1, 0})};
+    const pbr::ShadowPlan plan = pbr::planShadowViews(lights, kLo, kHi, 256, 1.5f);
+    ASSERT_EQ(plan.views.size(), 6u);
+    const float expectedEmpty[6] = {1, 0, 1, 1, 1, 1};  // only −X looks toward the bounds
+    for (int face = 0; face < 6; ++face) EXPECT_EQ(plan.views[size_t(face)].params.w, expectedEmpty[face]) << face;
+    std::vector<GpuLight> inside = {makeLight(pbr::shader::kLightPoint, {0, 1, 0}, {0, -1, 0})};
+    for (const auto& view : pbr::planShadowViews(inside, kLo, kHi, 256, 1.5f).views) EXPECT_EQ(view.params.w, 0.0f);
+}
+
 TEST(ShadowViews, WideSpotsUseACube) {
     std::vector<GpuLight> lights = {makeLight(pbr::shader::kLightSpot, {0, 2, 0}, {0, -1, 0}, 75.0f)};
     EXPECT_EQ(pbr::shadowLayersOf(lights[0]), 6);
