@@ -6,6 +6,9 @@
 
 #include "shared/gpu_types.h"
 
+const float kShadowOffsetSlope = 1.5;     // ≥ √2: the grid's corner taps
+const float kShadowOffsetConstant = 0.5;  // facets of smooth-shaded meshes
+
 // The cube face (layer offset +X −X +Y −Y +Z −Z) whose frustum holds direction d from the light.
 int shadowCubeFace(vec3 d) {
     vec3 a = abs(d);
@@ -15,12 +18,14 @@ int shadowCubeFace(vec3 d) {
 }
 
 // Fraction of light `light` that reaches p (1 = lit), by percentage-closer filtering of its
-// shadow layer: a 4×4 grid of bilinear comparisons spread over `pcfRadius` texels. The receiver
-// moves off its surface along the geometric normal `ng` (normal-offset bias) by the filter's
-// footprint, 1 + pcfRadius texels of world size, scaled by sin θ of the light's incidence: the
-// taps far from the centre see the tilted surface's own depth, which a constant bias would not
-// cover at grazing light, while at normal incidence nothing moves. The depth pass adds a
-// slope-scaled bias of its own.
+// shadow layer: a 4×4 grid of bilinear comparisons spread over `pcfRadius` texels. A tap w
+// texels from the centre (the grid's corners plus their bilinear neighbours reach
+// w = √2 (pcfRadius + 1)) sees the receiver's own tilted surface w·tan θ nearer the light; moving
+// the receiver along the geometric normal `ng` by w·sin θ texels of world size clears it (the
+// normal-offset bias: (pcfRadius + 1)(1.5 sin θ + 0.5) texels; the constant half covers the
+// facets of tessellated curved surfaces, whose own normals differ from the smooth `ng`, and near
+// normal incidence the slope terms vanish). The depth pass adds a slope-scaled bias of 1.5 texels
+// to spare.
 float shadowVisibility(GpuLight light, vec3 p, vec3 ng, vec3 l, float pcfRadius, float mapSize) {
     int first = int(light.cone.w);
     if (first < 0) return 1.0;
@@ -31,7 +36,7 @@ float shadowVisibility(GpuLight light, vec3 p, vec3 ng, vec3 l, float pcfRadius,
     float texel = int(view.params.x) == kShadowPerspective ? view.params.y * clip.w : view.params.y;
     float cosTheta = clamp(dot(ng, l), 0.0, 1.0);
     float sinTheta = sqrt(1.0 - cosTheta * cosTheta);
-    vec3 receiver = p + ng * (texel * (1.0 + pcfRadius) * max(sinTheta, 0.25));
+    vec3 receiver = p + ng * (texel * (1.0 + pcfRadius) * (kShadowOffsetSlope * sinTheta + kShadowOffsetConstant));
     if (cube) {  // the offset may cross into the next face
         layer = first + shadowCubeFace(receiver - light.positionType.xyz);
         view = shadowViews[layer];

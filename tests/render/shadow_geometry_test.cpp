@@ -3,9 +3,9 @@
 // point toward the light (a ray for a directional light) with the exact sphere: if it passes
 // through the sphere the point is in shadow, else it is lit. Pixels closer to the shadow's
 // boundary than the filter and the bias can move it are not judged: the PCF footprint reaches
-// radius + 1 texels and the normal offset at most 1 + radius texels more (docs/shading.md,
-// Shadows), so 2 (1 + radius) texels plus half a texel of rasterisation, in world units at the
-// floor point (a texel of the directional light's view is 2R / size for the bounding sphere's
+// √2 (radius + 1) texels and the normal offset at most 2 (radius + 1) texels more
+// (docs/shading.md, Shadows), so 3.42 (1 + radius) texels plus half a texel of rasterisation, in
+// world units at the floor point (a texel of the directional light's view is 2R / size for the bounding sphere's
 // radius R; of a perspective view 2 · distance · tan(half angle) / size). The render with
 // shadows is compared with the same render without them: a lit pixel must be unchanged and a
 // shadowed one black (no IBL, no ambient, black environment, so direct light is all there is).
@@ -115,7 +115,7 @@ TEST_P(ShadowGeometry, FloorIsDarkExactlyWhereTheSphereBlocksTheLight) {
             const double without = pixel(unshadowed, x, y).g, with = pixel(shadowed, x, y).g;
             if (without < 1e-4) continue;  // outside a spot's cone: nothing to shadow
             const double clearance = pathClearance(c.light, p);
-            const double margin = (2.0 * (1.0 + scene.render.shadowSoftness) + 0.5) * texelSize(scene, p);
+            const double margin = (3.42 * (1.0 + scene.render.shadowSoftness) + 0.5) * texelSize(scene, p);
             if (std::abs(clearance) < margin) continue;
             const bool expectShadow = clearance < 0.0;
             const bool ok = expectShadow ? with <= 0.01 * without : std::abs(with - without) <= 1e-5 * without;
