@@ -29,7 +29,9 @@ struct ImageData {
     std::string name;  // file name or "images[3]"
     int width = 0;
     int height = 0;
-    std::vector<uint8_t> rgba;  // width * height * 4
+    // width * height * 4. A renderer told to (Renderer::releaseTexelsAfterUpload) empties it once
+    // the texture is on the device: then it is only a copy of what the device holds, hence mutable.
+    mutable std::vector<uint8_t> rgba;
 };
 
 enum class Wrap { Repeat, ClampToEdge, MirroredRepeat };

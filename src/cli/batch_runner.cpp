@@ -92,6 +92,8 @@ class BatchRunner {
             StageTimer timer(setup, "device");
             renderer_ = std::make_unique<Renderer>(
                 GpuOptions{.deviceSelector = a_.device, .validate = a_.validate}, plan_.cacheDir);
+            // Each scene is loaded anew and its textures never change between frames.
+            renderer_->releaseTexelsAfterUpload(true);
         }
         return *renderer_;
     }

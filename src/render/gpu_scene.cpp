@@ -192,7 +192,9 @@ const Material& materialOf(const Model& model, int index) {
 }  // namespace
 
 GpuScene uploadScene(gpu::Context& ctx, const Pipelines& pipelines, const DefaultTextures& defaults,
-                     const LoadedScene& scene, std::map<std::string, std::shared_ptr<GpuModel>>& modelCache) {
+                     const LoadedScene& scene,
+                     std::map<std::string, std::shared_ptr<GpuModel>>& modelCache,
+                     bool releaseTexels) {
     GpuScene gpuScene;
     for (size_t mi = 0; mi < scene.models.size(); ++mi) {
         const std::string key = gpuModelKey(scene.scene.models[mi]);
@@ -252,15 +254,23 @@ GpuScene uploadScene(gpu::Context& ctx, const Pipelines& pipelines, const Defaul
     std::stable_sort(pending.begin(), pending.end(), [&](const PendingTexture& a, const PendingTexture& b) {
         return imageOf(a).rgba.size() > imageOf(b).rgba.size();
     });
+    // Textures still to stage per image (an image may be decoded in two ways): at zero its texels
+    // can go, which keeps them from adding to the upload's peak memory.
+    std::map<const ImageData*, int> stagesLeft;
+    for (const PendingTexture& t : pending) ++stagesLeft[&imageOf(t)];
     UploadScratchPool scratchPool(ctx);
     std::mutex uploading;
     parallelFor(pending.size(), [&](size_t i) {
         const PendingTexture& t = pending[i];
         const ImageData& data = imageOf(t);
+        PBR_CHECK(
+            data.rgba.size() == size_t(data.width) * size_t(data.height) * 4,
+            "uploadScene: the texels of " + data.name + " were released after an earlier upload");
         UploadScratchPool::Scratch scratch = scratchPool.acquire(rgba8MipOffsets(data.width, data.height).back());
         const std::vector<vk::DeviceSize> offsets = stageTexture(data, t.encoding, scratch);
         {
             std::lock_guard lock(uploading);
+            if (releaseTexels && --stagesLeft[&data] == 0) std::vector<uint8_t>().swap(data.rgba);
             gpu::Image image = createTexture(ctx, data, t.encoding);
             gpu::copyLevelsToImage(ctx, image, scratch.staging, offsets);
             gpuScene.models[t.model]->textures.emplace(std::pair{t.image, t.encoding}, std::move(image));
@@ -268,6 +278,13 @@ GpuScene uploadScene(gpu::Context& ctx, const Pipelines& pipelines, const Defaul
         }
         scratchPool.release(std::move(scratch));
     });
+    if (releaseTexels)  // also images whose textures a shared device model already had
+        for (size_t mi = 0; mi < scene.models.size(); ++mi) {
+            const std::vector<ImageData>& images = scene.models[mi].model.images;
+            for (const auto& [key, texture] : gpuScene.models[mi]->textures)
+                if (scene.models[mi].visible)
+                    std::vector<uint8_t>().swap(images[size_t(key.first)].rgba);
+        }
     std::map<const GpuModel*, std::set<std::pair<int, TexelEncoding>>> used;
     auto textureFor = [&](size_t mi, const TextureSlot& slot,
                           TexelEncoding encoding) -> std::pair<vk::ImageView, vk::Sampler> {

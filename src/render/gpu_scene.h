@@ -74,9 +74,13 @@ struct DefaultTextures {
 };
 
 // Builds the scene's device state, taking models from `modelCache` (by gpuModelKey) where present
-// and adding the ones it uploads. Then refreshScene.
+// and adding the ones it uploads. Then refreshScene. With `releaseTexels`, each image's CPU texels
+// are freed as soon as its last texture is staged (ImageData::rgba), and those of images already
+// on the device at the end: the scene must then never need a texture it has not had uploaded.
 GpuScene uploadScene(gpu::Context& ctx, const Pipelines& pipelines, const DefaultTextures& defaults,
-                     const LoadedScene& scene, std::map<std::string, std::shared_ptr<GpuModel>>& modelCache);
+                     const LoadedScene& scene,
+                     std::map<std::string, std::shared_ptr<GpuModel>>& modelCache,
+                     bool releaseTexels = false);
 
 // Per frame: material uniforms from the models' current materials, draws from their transforms.
 void refreshScene(GpuScene& gpuScene, const LoadedScene& scene);

@@ -68,6 +68,7 @@ struct Renderer::Impl {
     uint64_t uploadedId = 0;
     const Pipelines* uploadedPipes = nullptr;
     std::map<std::string, std::shared_ptr<GpuModel>> modelCache;
+    bool releaseTexels = false;  // releaseTexelsAfterUpload
 
     void prepareEnvironment(const LoadedScene& loaded, RenderStats& stats);
     const GpuScene& prepareScene(const LoadedScene& loaded, const Pipelines& pipes, RenderStats& stats);
@@ -206,7 +207,7 @@ const GpuScene& Renderer::Impl::prepareScene(const LoadedScene& loaded, const Pi
     for (const ModelDesc& desc : loaded.scene.models)
         if (auto it = modelCache.find(gpuModelKey(desc)); it != modelCache.end()) keep.insert(*it);
     modelCache = std::move(keep);
-    uploaded = uploadScene(ctx, pipes, defaults, loaded, modelCache);
+    uploaded = uploadScene(ctx, pipes, defaults, loaded, modelCache, releaseTexels);
     uploadedId = loaded.contentId;
     uploadedPipes = &pipes;
     stats.textureUploads = uploaded->textureUploads;
@@ -409,6 +410,10 @@ Renderer::Pixels Renderer::renderToSlot(const LoadedScene& loaded, int slot, Ren
     const DebugView view = loaded.scene.render.view;
     return gpu::withVulkanErrorsExplained(
         [&] { return impl_->renderFrame(loaded, std::span(&view, 1), slot, stats, nullptr); });
+}
+
+void Renderer::releaseTexelsAfterUpload(bool release) {
+    impl_->releaseTexels = release;
 }
 
 Image Renderer::render(const LoadedScene& loaded, RenderStats& stats) {

@@ -54,7 +54,12 @@ public:
     Pixels renderToSlot(const LoadedScene& scene, int slot, RenderStats& stats);
     static constexpr int kSlots = 2;
 
-private:
+    // From now on, frees each image's CPU texels (ImageData::rgba) once its textures are on the
+    // device: less peak memory, for callers that never change a loaded scene's textures. Uploading
+    // a scene whose texels were released is then an internal error.
+    void releaseTexelsAfterUpload(bool release);
+
+  private:
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };

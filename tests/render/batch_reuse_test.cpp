@@ -74,5 +74,35 @@ TEST(BatchReuse, SlotsHoldTheirFrameWhileTheOtherRenders) {
     EXPECT_FALSE(std::equal(first.begin(), first.end(), b.data));
 }
 
+// A batch renderer frees the decoded texels once the textures are on the device; later frames,
+// even ones that need new pipelines (another MSAA count) and so a new GpuScene, still render the
+// same image as a scene uploaded with its texels.
+TEST(BatchReuse, ReleasedTexelsAreNotNeededByLaterFrames) {
+    struct Release {
+        Release() { sharedRenderer().releaseTexelsAfterUpload(true); }
+        ~Release() { sharedRenderer().releaseTexelsAfterUpload(false); }
+    } release;
+    const Scene scene = texturedSphere(testDir());
+    RenderStats stats;
+    LoadedScene loaded = loadScene(scene, stats);
+    ASSERT_EQ(loaded.models[0].model.images.size(), 1u);
+    EXPECT_EQ(loaded.models[0].model.images[0].rgba.size(), size_t(4 * 4 * 4));
+    const Image first = sharedRenderer().render(loaded, stats);
+    EXPECT_TRUE(loaded.models[0].model.images[0].rgba.empty())
+        << "the texels were kept after upload";
+    EXPECT_EQ(loaded.models[0].model.images[0].width, 4) << "the size must stay (memory estimates)";
+
+    loaded.scene.render.msaa = 4;
+    RenderStats again;
+    const Image msaa = sharedRenderer().render(loaded, again);
+    EXPECT_EQ(again.textureUploads, 0u);
+    Scene changed = scene;
+    changed.render.msaa = 4;
+    sharedRenderer().releaseTexelsAfterUpload(false);
+    EXPECT_TRUE(bitIdentical(msaa, render(changed)))
+        << "after the release differs from a fresh upload";
+    EXPECT_FALSE(bitIdentical(first, msaa));
+}
+
 }  // namespace
 }  // namespace pbr::test
