@@ -1,8 +1,8 @@
 // One malloc arena for the whole process. glibc gives every thread that allocates its own arena
-// (up to 8 per core), and memory freed into a thread's arena is kept for that arena: the decode,
-// mip and llvmpipe threads of a 512² DamagedHelmet render left ~50 MB of freed memory resident
-// (peak RSS 329 → 282 MB with one arena, no slower: bench/README.md). pbrender's threads allocate
-// few small blocks; its large buffers are mapped and unmapped outside the arenas.
+// (up to 8 per core); memory freed into a thread's arena stays there, and those arenas' heaps get
+// no huge pages (core/huge_pages.h). A 512² DamagedHelmet render with one arena: peak RSS 329 →
+// 282 MB, page faults 23 900 → 5 300, CPU time −20 % (bench/README.md). pbrender's threads
+// allocate few small blocks, so the shared arena's lock is not contended.
 #pragma once
 
 namespace pbr {
