@@ -75,6 +75,7 @@ struct Renderer::Impl {
     std::unique_ptr<ShadowMaps> shadowMaps;
     std::map<const Pipelines*, std::unique_ptr<ShadowPipelines>> shadowPipelines;
     int warnedUnshadowed = 0;  // lights last reported as casting no shadow for want of layers
+    bool releaseTexels = false;  // releaseTexelsAfterUpload
 
     void prepareEnvironment(const LoadedScene& loaded, RenderStats& stats);
     const GpuScene& prepareScene(const LoadedScene& loaded, const Pipelines& pipes, RenderStats& stats);
@@ -216,7 +217,7 @@ const GpuScene& Renderer::Impl::prepareScene(const LoadedScene& loaded, const Pi
     for (const ModelDesc& desc : loaded.scene.models)
         if (auto it = modelCache.find(gpuModelKey(desc)); it != modelCache.end()) keep.insert(*it);
     modelCache = std::move(keep);
-    uploaded = uploadScene(ctx, pipes, defaults, loaded, modelCache);
+    uploaded = uploadScene(ctx, pipes, defaults, loaded, modelCache, releaseTexels);
     uploadedId = loaded.contentId;
     uploadedPipes = &pipes;
     stats.textureUploads = uploaded->textureUploads;
@@ -447,6 +448,10 @@ Renderer::Pixels Renderer::renderToSlot(const LoadedScene& loaded, int slot, Ren
     const DebugView view = loaded.scene.render.view;
     return gpu::withVulkanErrorsExplained(
         [&] { return impl_->renderFrame(loaded, std::span(&view, 1), slot, stats, nullptr); });
+}
+
+void Renderer::releaseTexelsAfterUpload(bool release) {
+    impl_->releaseTexels = release;
 }
 
 Image Renderer::render(const LoadedScene& loaded, RenderStats& stats) {
