@@ -8,6 +8,7 @@
 
 #include "assets/gltf_animation.h"
 #include "assets/gltf_context.h"
+#include "assets/gltf_draco.h"
 #include "assets/gltf_file_access.h"
 #include "assets/gltf_image.h"
 #include "assets/gltf_material.h"
@@ -21,9 +22,9 @@ namespace pbr {
 namespace {
 
 // Extensions whose data this loader reads; every other one is ignored (or rejected if required).
-constexpr std::array<std::string_view, 4> kSupportedExtensions = {
-    "KHR_lights_punctual", "KHR_materials_emissive_strength", "KHR_mesh_quantization",
-    "KHR_texture_transform"};
+constexpr std::array<std::string_view, 5> kSupportedExtensions = {
+    "KHR_draco_mesh_compression", "KHR_lights_punctual", "KHR_materials_emissive_strength",
+    "KHR_mesh_quantization", "KHR_texture_transform"};
 
 bool supported(const std::string& ext) {
     return std::find(kSupportedExtensions.begin(), kSupportedExtensions.end(), ext) !=
@@ -103,6 +104,28 @@ void warnIgnoredFeatures(const tinygltf::Model& doc, const std::string& file, st
     throw InputError(file, message);
 }
 
+// Parses the file, or, when `rewrittenJson` is not empty (Draco primitives' indices moved aside
+// by hideDracoIndices), the file with that JSON. The file itself is read through `callbacks`
+// either way, so the file-access policy sees it first.
+bool parseDocument(tinygltf::TinyGLTF& loader, const tinygltf::FsCallbacks& callbacks,
+                   const std::filesystem::path& path, const std::string& rewrittenJson, tinygltf::Model& doc,
+                   std::string& err, std::string& warn) {
+    const std::string file = path.string();
+    const bool binary = isBinaryGltf(path);
+    if (rewrittenJson.empty())
+        return binary ? loader.LoadBinaryFromFile(&doc, &err, &warn, file)
+                      : loader.LoadASCIIFromFile(&doc, &err, &warn, file);
+    std::vector<unsigned char> bytes;
+    if (!callbacks.ReadWholeFile(&bytes, &err, file, callbacks.user_data)) return false;
+    const std::string baseDir = path.parent_path().string();
+    if (!binary)
+        return loader.LoadASCIIFromString(&doc, &err, &warn, rewrittenJson.data(),
+                                          unsigned(rewrittenJson.size()), baseDir);
+    const std::string glb = gltf::replaceGlbJson(std::string(bytes.begin(), bytes.end()), rewrittenJson);
+    return loader.LoadBinaryFromMemory(&doc, &err, &warn, reinterpret_cast<const unsigned char*>(glb.data()),
+                                       unsigned(glb.size()), baseDir);
+}
+
 }  // namespace
 
 Model loadGltf(const std::filesystem::path& path, const GltfLoadOptions& options) {
@@ -115,21 +138,22 @@ Model loadGltf(const std::filesystem::path& path, const GltfLoadOptions& options
     gltf::FileAccess access{std::filesystem::weakly_canonical(std::filesystem::absolute(path), ec)
                                 .parent_path(),
                             options.allowExternalPaths, {}, {}};
-    gltf::checkUris(file, gltf::documentJsonText(path), access);
+    const std::string json = gltf::documentJsonText(path);
+    gltf::checkUris(file, json, access);
     tinygltf::TinyGLTF loader;
     loader.SetImageLoader(&gltf::keepEncodedImage, nullptr);
     // Our callbacks: the file-access policy, regular files only, paths taken literally (tinygltf's
     // default expands them with wordexp(3)).
-    loader.SetFsCallbacks(gltf::fileCallbacks(access));
+    const tinygltf::FsCallbacks callbacks = gltf::fileCallbacks(access);
+    loader.SetFsCallbacks(callbacks);
     tinygltf::Model doc;
     std::string err, warn;
-    const bool ok = isBinaryGltf(path) ? loader.LoadBinaryFromFile(&doc, &err, &warn, file)
-                                       : loader.LoadASCIIFromFile(&doc, &err, &warn, file);
+    const bool ok = parseDocument(loader, callbacks, path, gltf::hideDracoIndices(json), doc, err, warn);
     // A refused read: tinygltf only warns about images it could not read, so check either way.
     if (!access.violation.empty()) throw InputError(file, access.violation);
     if (!ok) {
-        // tinygltf rejects some extensions' data (Draco primitives have indices without a
-        // bufferView) before we see extensionsRequired; name the extension, not the symptom.
+        // tinygltf rejects some extensions' data (e.g. an indices accessor without a bufferView)
+        // before we see extensionsRequired; name the extension, not the symptom.
         rejectUnsupportedRequired(gltf::declaredRequiredExtensions(path), file);
         throwLoadError(path, err);
     }
@@ -147,6 +171,7 @@ Model loadGltf(const std::filesystem::path& path, const GltfLoadOptions& options
     checkExtensions(doc, file, model.warnings);
     warnIgnoredFeatures(doc, file, model.warnings);
 
+    gltf::decodeDracoPrimitives(doc, file);
     const gltf::Context ctx{doc, file, &model.warnings};
     gltf::convertMaterials(ctx, model);
     model.meshes.reserve(doc.meshes.size());

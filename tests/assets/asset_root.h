@@ -18,3 +18,9 @@ inline std::filesystem::path assetRoot() {
 }
 
 }  // namespace pbr::test
+
+// In a GoogleTest body: skip, saying why, when the shared assets are absent.
+#define REQUIRE_ASSETS()                                                                              \
+    if (::pbr::test::assetRoot().empty())                                                             \
+    GTEST_SKIP() << "shared test assets not found: set PBRENDER_ASSET_ROOT (or configure with "       \
+                    "-DPBRENDER_ASSET_ROOT) to the folder holding models/"

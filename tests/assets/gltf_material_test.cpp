@@ -153,9 +153,9 @@ TEST(GltfMaterial, TextureTransformIsParsed) {
 
 TEST(GltfMaterial, RequiredUnsupportedExtensionIsAnError) {
     const auto path = texturedTriangle("req.gltf", "",
-                                       "\"extensionsUsed\":[\"KHR_draco_mesh_compression\",\"KHR_texture_transform\"],"
-                                       "\"extensionsRequired\":[\"KHR_draco_mesh_compression\"]");
-    EXPECT_THAT(loadError(path), HasSubstr("req.gltf: requires unsupported extension KHR_draco_mesh_compression"));
+                                       "\"extensionsUsed\":[\"EXT_example_compression\",\"KHR_texture_transform\"],"
+                                       "\"extensionsRequired\":[\"EXT_example_compression\"]");
+    EXPECT_THAT(loadError(path), HasSubstr("req.gltf: requires unsupported extension EXT_example_compression"));
     // Required but supported is fine.
     const auto ok = texturedTriangle("reqok.gltf", "",
                                      "\"extensionsUsed\":[\"KHR_texture_transform\"],"
@@ -163,8 +163,9 @@ TEST(GltfMaterial, RequiredUnsupportedExtensionIsAnError) {
     EXPECT_NO_THROW(loadGltf(ok));
 }
 
-// A Draco primitive's indices accessor has no bufferView, which tinygltf rejects while parsing;
-// the error must still name the extension (in .gltf and in a GLB's JSON chunk), not the symptom.
+// An extension's data can make tinygltf reject the file while parsing (here an indices accessor
+// without a bufferView, as a compression extension would have); the error must still name the
+// extension (in .gltf and in a GLB's JSON chunk), not the symptom.
 TEST(GltfMaterial, RequiredExtensionIsNamedWhenTinygltfRejectsItsData) {
     test::GltfBuilder b;
     const int pos = b.floats(std::vector<glm::vec3>{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}});
@@ -172,10 +173,10 @@ TEST(GltfMaterial, RequiredExtensionIsNamedWhenTinygltfRejectsItsData) {
     const std::string members =
         test::singlePrimitive("\"attributes\":{\"POSITION\":" + std::to_string(pos) + "},\"indices\":" +
                                   std::to_string(indices),
-                              "\"extensionsUsed\":[\"KHR_draco_mesh_compression\"],"
-                              "\"extensionsRequired\":[\"KHR_draco_mesh_compression\"]");
-    const auto gltf = b.write(test::testDir(), "draco.gltf", members);
-    EXPECT_THAT(loadError(gltf), HasSubstr("draco.gltf: requires unsupported extension KHR_draco_mesh_compression"));
+                              "\"extensionsUsed\":[\"EXT_example_compression\"],"
+                              "\"extensionsRequired\":[\"EXT_example_compression\"]");
+    const auto gltf = b.write(test::testDir(), "compressed.gltf", members);
+    EXPECT_THAT(loadError(gltf), HasSubstr("compressed.gltf: requires unsupported extension EXT_example_compression"));
 
     std::string json = b.json(members);
     while (json.size() % 4) json += ' ';
@@ -185,8 +186,8 @@ TEST(GltfMaterial, RequiredExtensionIsNamedWhenTinygltfRejectsItsData) {
     u32(uint32_t(12 + 8 + json.size()));
     u32(uint32_t(json.size()));
     glb += "JSON" + json;
-    const auto glbPath = test::writeFile(test::testDir(), "draco.glb", glb);
-    EXPECT_THAT(loadError(glbPath), HasSubstr("draco.glb: requires unsupported extension KHR_draco_mesh_compression"));
+    const auto glbPath = test::writeFile(test::testDir(), "compressed.glb", glb);
+    EXPECT_THAT(loadError(glbPath), HasSubstr("compressed.glb: requires unsupported extension EXT_example_compression"));
 
     // Without the extension the same document is a plain parse error.
     const auto plain = b.write(test::testDir(), "plain.gltf", test::singlePrimitive(

@@ -16,11 +16,6 @@ using ::testing::HasSubstr;
 
 std::filesystem::path modelsRoot() { return test::assetRoot() / "models"; }
 
-#define REQUIRE_ASSETS()                                                                              \
-    if (test::assetRoot().empty())                                                                    \
-    GTEST_SKIP() << "shared test assets not found: set PBRENDER_ASSET_ROOT (or configure with "       \
-                    "-DPBRENDER_ASSET_ROOT) to the folder holding models/"
-
 Model load(const std::string& relative) { return loadGltf(modelsRoot() / relative); }
 
 std::string loadErrorOf(const std::filesystem::path& path) {

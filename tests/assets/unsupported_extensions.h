@@ -12,8 +12,7 @@
 
 namespace pbr::test {
 
-inline const std::set<std::string> kNotYetSupportedExtensions = {"KHR_materials_unlit",
-                                                                  "KHR_draco_mesh_compression"};
+inline const std::set<std::string> kNotYetSupportedExtensions = {"KHR_materials_unlit"};
 
 // The first extension of a .gltf's extensionsRequired that is in kNotYetSupportedExtensions, read
 // with nlohmann::json rather than the loader under test; empty when there is none (and for GLBs).

@@ -264,6 +264,16 @@ const std::vector<BadInput> kCases = {
          return renderGltf(d, g);
      },
      {"m.gltf", "nodes[0]", "translation[0]", "not a finite 32-bit float"}},
+    {"CorruptDracoBuffer",
+     [](const fs::path& d) {
+         json g = withExtraBytes("DRACO\x02\x02\x01\x01\x00garbage-not-a-mesh.....");
+         g["extensionsUsed"] = g["extensionsRequired"] = {"KHR_draco_mesh_compression"};
+         g["meshes"][0]["primitives"][0]["extensions"]["KHR_draco_mesh_compression"] = {
+             {"bufferView", 2}, {"attributes", {{"POSITION", 0}}}};
+         return renderGltf(d, g);
+     },
+     {"m.gltf", "meshes[0] primitives[0]: KHR_draco_mesh_compression",
+      "bufferView 2 is not a decodable Draco mesh"}},
     {"ZeroVertices",
      [](const fs::path& d) {
          json g = triangleGltf();
