@@ -12,6 +12,7 @@
 #include "assets/gltf_loader.h"
 #include "core/error.h"
 #include "gltf_builder.h"
+#include "load_error.h"
 
 namespace pbr {
 namespace {
@@ -87,24 +88,7 @@ DracoDoc dracoDocument(const Encoded& e, int positionCount = -1, int positionId 
     return d;
 }
 
-std::string loadError(const std::filesystem::path& path) {
-    try {
-        loadGltf(path);
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    return "(no InputError)";
-}
-
-std::string asGlb(std::string json) {
-    while (json.size() % 4) json += ' ';
-    std::string glb = "glTF";
-    auto u32 = [&glb](uint32_t v) { glb.append(reinterpret_cast<const char*>(&v), 4); };
-    u32(2);
-    u32(uint32_t(12 + 8 + json.size()));
-    u32(uint32_t(json.size()));
-    return glb + "JSON" + json;
-}
+using test::loadError;
 
 void expectQuad(const Model& m, const Encoded& e) {
     ASSERT_EQ(m.meshes.size(), 1u);
@@ -150,9 +134,9 @@ TEST(GltfDraco, QuadDecodesToTheEncodedGeometry) {
 TEST(GltfDraco, GlbDecodesToTheEncodedGeometry) {
     const Encoded e = encodeQuad();
     const DracoDoc d = dracoDocument(e);
-    expectQuad(
-        loadGltf(test::writeFile(test::testDir(), "quad.glb", asGlb(d.builder.json(d.members)))),
-        e);
+    expectQuad(loadGltf(test::writeFile(test::testDir(), "quad.glb",
+                                        test::glbWithJson(d.builder.json(d.members)))),
+               e);
 }
 
 TEST(GltfDraco, CorruptDracoDataNamesThePrimitive) {

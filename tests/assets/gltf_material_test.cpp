@@ -5,6 +5,7 @@
 #include "assets/gltf_loader.h"
 #include "core/error.h"
 #include "gltf_builder.h"
+#include "load_error.h"
 
 namespace pbr {
 namespace {
@@ -31,14 +32,7 @@ const std::string kOneImage =
     "\"}],\"samplers\":[{\"magFilter\":9728,\"minFilter\":9986,\"wrapS\":33071,\"wrapT\":33648},{}],"
     "\"textures\":[{\"source\":0,\"sampler\":0},{\"source\":0}]";
 
-std::string loadError(const std::filesystem::path& path) {
-    try {
-        loadGltf(path);
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    return "(no InputError)";
-}
+using test::loadError;
 
 TEST(GltfMaterial, NoMaterialMeansIndexMinusOne) {
     const Model m = loadGltf(texturedTriangle("nomat.gltf", ""));
@@ -178,15 +172,7 @@ TEST(GltfMaterial, RequiredExtensionIsNamedWhenTinygltfRejectsItsData) {
     const auto gltf = b.write(test::testDir(), "compressed.gltf", members);
     EXPECT_THAT(loadError(gltf), HasSubstr("compressed.gltf: requires unsupported extension EXT_example_compression"));
 
-    std::string json = b.json(members);
-    while (json.size() % 4) json += ' ';
-    std::string glb = "glTF";
-    auto u32 = [&glb](uint32_t v) { glb.append(reinterpret_cast<const char*>(&v), 4); };
-    u32(2);
-    u32(uint32_t(12 + 8 + json.size()));
-    u32(uint32_t(json.size()));
-    glb += "JSON" + json;
-    const auto glbPath = test::writeFile(test::testDir(), "compressed.glb", glb);
+    const auto glbPath = test::writeFile(test::testDir(), "compressed.glb", test::glbWithJson(b.json(members)));
     EXPECT_THAT(loadError(glbPath), HasSubstr("compressed.glb: requires unsupported extension EXT_example_compression"));
 
     // Without the extension the same document is a plain parse error.

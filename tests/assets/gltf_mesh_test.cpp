@@ -6,6 +6,7 @@
 #include "assets/gltf_loader.h"
 #include "core/error.h"
 #include "gltf_builder.h"
+#include "load_error.h"
 
 namespace pbr {
 namespace {
@@ -17,14 +18,7 @@ using ::testing::HasSubstr;
 const std::vector<glm::vec3> kFourPoints = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}};
 const std::vector<glm::vec3> kUpNormals(4, glm::vec3(0, 0, 1));
 
-std::string loadError(const std::filesystem::path& path) {
-    try {
-        loadGltf(path);
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    return "(no InputError)";
-}
+using test::loadError;
 
 const Primitive& onlyPrimitive(const Model& m) {
     EXPECT_EQ(m.meshes.size(), 1u);

@@ -8,6 +8,7 @@
 #include "assets/gltf_loader.h"
 #include "core/error.h"
 #include "gltf_builder.h"
+#include "load_error.h"
 
 namespace pbr {
 namespace {
@@ -23,14 +24,7 @@ std::filesystem::path withTriangle(const std::string& name, const std::string& n
                        nodesEtc);
 }
 
-std::string loadError(const std::filesystem::path& path) {
-    try {
-        loadGltf(path);
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    return "(no InputError)";
-}
+using test::loadError;
 
 void expectNear(const glm::mat4& a, const glm::mat4& b) {
     for (int c = 0; c < 4; ++c)

@@ -7,6 +7,7 @@
 #include "asset_root.h"
 #include "assets/gltf_loader.h"
 #include "core/error.h"
+#include "load_error.h"
 #include "unsupported_extensions.h"
 
 namespace pbr {
@@ -18,15 +19,6 @@ std::filesystem::path modelsRoot() { return test::assetRoot() / "models"; }
 
 Model load(const std::string& relative) { return loadGltf(modelsRoot() / relative); }
 
-std::string loadErrorOf(const std::filesystem::path& path) {
-    try {
-        loadGltf(path);
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    return "(loaded without an InputError)";
-}
-
 TEST(SampleModels, EveryModelLoads) {
     REQUIRE_ASSETS();
     size_t files = 0, rejected = 0;
@@ -36,7 +28,7 @@ TEST(SampleModels, EveryModelLoads) {
         ++files;
         SCOPED_TRACE(entry.path().string());
         if (const std::string needs = test::notYetSupportedRequirement(entry.path()); !needs.empty()) {
-            EXPECT_THAT(loadErrorOf(entry.path()), HasSubstr("requires unsupported extension " + needs));
+            EXPECT_THAT(test::loadError(entry.path()), HasSubstr("requires unsupported extension " + needs));
             ++rejected;
             continue;
         }
