@@ -5,7 +5,6 @@
 #include <cstdint>
 #include <cstring>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <set>
 #include <vector>
 
@@ -16,7 +15,7 @@ namespace pbr::gltf {
 namespace {
 
 constexpr const char* kDraco = "KHR_draco_mesh_compression";
-constexpr const char* kHiddenIndices = "indices";  // where hideDracoIndices keeps them
+constexpr const char* kHiddenIndices = "indices";  // where rewriteForTinygltf moved them
 
 [[noreturn]] void dracoFail(const std::string& file, const std::string& where,
                             const std::string& what) {
@@ -210,46 +209,6 @@ void decodePrimitive(tinygltf::Model& doc, tinygltf::Primitive& prim, const std:
 }
 
 }  // namespace
-
-std::string hideDracoIndices(const std::string& text) {
-    nlohmann::json doc = nlohmann::json::parse(text, nullptr, false);
-    if (!doc.is_object() || !doc.contains("meshes") || !doc["meshes"].is_array()) return {};
-    bool changed = false;
-    for (nlohmann::json& mesh : doc["meshes"]) {
-        if (!mesh.is_object() || !mesh.contains("primitives") || !mesh["primitives"].is_array())
-            continue;
-        for (nlohmann::json& prim : mesh["primitives"]) {
-            if (!prim.is_object() || !prim.contains("indices") || !prim.contains("extensions"))
-                continue;
-            nlohmann::json& extensions = prim["extensions"];
-            if (!extensions.is_object() || !extensions.contains(kDraco) ||
-                !extensions[kDraco].is_object())
-                continue;
-            extensions[kDraco][kHiddenIndices] = prim["indices"];
-            prim.erase("indices");
-            changed = true;
-        }
-    }
-    return changed ? doc.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace)
-                   : std::string();
-}
-
-std::string replaceGlbJson(const std::string& glb, const std::string& json) {
-    uint32_t version = 0, oldLength = 0;
-    std::memcpy(&version, glb.data() + 4, 4);
-    std::memcpy(&oldLength, glb.data() + 12, 4);
-    std::string padded = json;
-    while (padded.size() % 4)
-        padded += ' ';  // GLB chunks are 4-byte aligned, JSON padded with spaces
-    const std::string rest = glb.substr(20 + size_t(oldLength));
-    std::string out = "glTF";
-    auto u32 = [&out](uint32_t v) { out.append(reinterpret_cast<const char*>(&v), 4); };
-    u32(version);
-    u32(uint32_t(20 + padded.size() + rest.size()));
-    u32(uint32_t(padded.size()));
-    out += "JSON" + padded + rest;
-    return out;
-}
 
 void decodeDracoPrimitives(tinygltf::Model& doc, const std::string& file) {
     std::set<int> claimed;

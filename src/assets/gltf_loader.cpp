@@ -9,11 +9,13 @@
 #include "assets/gltf_animation.h"
 #include "assets/gltf_context.h"
 #include "assets/gltf_draco.h"
+#include "assets/gltf_meshopt.h"
 #include "assets/gltf_file_access.h"
 #include "assets/gltf_image.h"
 #include "assets/gltf_material.h"
 #include "assets/gltf_mesh.h"
 #include "assets/gltf_requirements.h"
+#include "assets/gltf_rewrite.h"
 #include "assets/gltf_scene.h"
 #include "core/input_file.h"
 #include "core/json_text.h"
@@ -22,9 +24,9 @@ namespace pbr {
 namespace {
 
 // Extensions whose data this loader reads; every other one is ignored (or rejected if required).
-constexpr std::array<std::string_view, 5> kSupportedExtensions = {
-    "KHR_draco_mesh_compression", "KHR_lights_punctual", "KHR_materials_emissive_strength",
-    "KHR_mesh_quantization", "KHR_texture_transform"};
+constexpr std::array<std::string_view, 6> kSupportedExtensions = {
+    "EXT_meshopt_compression", "KHR_draco_mesh_compression", "KHR_lights_punctual",
+    "KHR_materials_emissive_strength", "KHR_mesh_quantization", "KHR_texture_transform"};
 
 bool supported(const std::string& ext) {
     return std::find(kSupportedExtensions.begin(), kSupportedExtensions.end(), ext) !=
@@ -104,8 +106,8 @@ void warnIgnoredFeatures(const tinygltf::Model& doc, const std::string& file, st
     throw InputError(file, message);
 }
 
-// Parses the file, or, when `rewrittenJson` is not empty (Draco primitives' indices moved aside
-// by hideDracoIndices), the file with that JSON. The file itself is read through `callbacks`
+// Parses the file, or, when `rewrittenJson` is not empty (compression extensions' parts moved aside
+// by rewriteForTinygltf), the file with that JSON. The file itself is read through `callbacks`
 // either way, so the file-access policy sees it first.
 bool parseDocument(tinygltf::TinyGLTF& loader, const tinygltf::FsCallbacks& callbacks,
                    const std::filesystem::path& path, const std::string& rewrittenJson, tinygltf::Model& doc,
@@ -148,7 +150,7 @@ Model loadGltf(const std::filesystem::path& path, const GltfLoadOptions& options
     loader.SetFsCallbacks(callbacks);
     tinygltf::Model doc;
     std::string err, warn;
-    const bool ok = parseDocument(loader, callbacks, path, gltf::hideDracoIndices(json), doc, err, warn);
+    const bool ok = parseDocument(loader, callbacks, path, gltf::rewriteForTinygltf(json), doc, err, warn);
     // A refused read: tinygltf only warns about images it could not read, so check either way.
     if (!access.violation.empty()) throw InputError(file, access.violation);
     if (!ok) {
@@ -171,6 +173,7 @@ Model loadGltf(const std::filesystem::path& path, const GltfLoadOptions& options
     checkExtensions(doc, file, model.warnings);
     warnIgnoredFeatures(doc, file, model.warnings);
 
+    gltf::decodeMeshoptBufferViews(doc, file);
     gltf::decodeDracoPrimitives(doc, file);
     const gltf::Context ctx{doc, file, &model.warnings};
     gltf::convertMaterials(ctx, model);

@@ -44,4 +44,17 @@ TEST(CompressedMeshes, CesiumManDracoRendersLikeThePlainForm) {
     EXPECT_GT(coveredPixels(draco), 128 * 128 / 20);  // not an empty frame matching an empty frame
 }
 
+// The geometry is identical up to the order of each triangle's corners (the index codec rotates
+// them), which moves a few multisample edge decisions: measured FLIP mean 6e-6 at 128². Tolerance
+// 1e-3.
+TEST(CompressedMeshes, MeshoptRendersLikeTheUncompressedForm) {
+    const auto data = std::filesystem::path(PBR_SOURCE_DIR) / "tests" / "data" / "meshopt";
+    const pbr::Image plain = renderModel(data / "suzanne-quantized.gltf");
+    const pbr::Image meshopt = renderModel(data / "suzanne-meshopt.gltf");
+    const double mean = flipMean(plain, meshopt);
+    RecordProperty("flip_mean", std::to_string(mean));
+    EXPECT_LT(mean, 1e-3);
+    EXPECT_GT(coveredPixels(meshopt), 128 * 128 / 20);
+}
+
 }  // namespace
