@@ -131,7 +131,7 @@ std::vector<glm::mat4> worldMatrices(const Model& model, const NodePose& pose) {
 
 void placeByNodes(Model& model, const std::vector<glm::mat4>& worlds) {
     for (MeshInstance& inst : model.instances)
-        if (inst.node >= 0) inst.world = worlds[size_t(inst.node)];
+        if (inst.node >= 0) inst.world = worlds[size_t(inst.node)] * inst.local;
     for (Camera& cam : model.cameras)
         if (cam.node >= 0) cam.world = worlds[size_t(cam.node)];
     for (PunctualLight& light : model.lights) {

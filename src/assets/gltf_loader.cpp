@@ -24,8 +24,8 @@ namespace pbr {
 namespace {
 
 // Extensions whose data this loader reads; every other one is ignored (or rejected if required).
-constexpr std::array<std::string_view, 6> kSupportedExtensions = {
-    "EXT_meshopt_compression", "KHR_draco_mesh_compression", "KHR_lights_punctual",
+constexpr std::array<std::string_view, 7> kSupportedExtensions = {
+    "EXT_mesh_gpu_instancing", "EXT_meshopt_compression", "KHR_draco_mesh_compression", "KHR_lights_punctual",
     "KHR_materials_emissive_strength", "KHR_mesh_quantization", "KHR_texture_transform"};
 
 bool supported(const std::string& ext) {

@@ -5,6 +5,8 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
+#include "assets/gltf_instancing.h"
+
 namespace pbr::gltf {
 namespace {
 
@@ -151,7 +153,12 @@ void flattenScene(const Context& ctx, Model& model) {
                     fail(ctx, where, "mesh " + std::to_string(n.mesh) + " out of range (" +
                                          std::to_string(doc.meshes.size()) + " meshes)");
                 // A mirroring world (negative determinant) stays as it is; the renderer flips winding.
-                model.instances.push_back({n.mesh, world, n.name, node});
+                const std::vector<glm::mat4> perInstance = instanceTransforms(ctx, size_t(node));
+                if (perInstance.empty()) model.instances.push_back({n.mesh, world, n.name, node});
+                for (const glm::mat4& local : perInstance)
+                    model.instances.push_back({n.mesh, world * local, n.name, node, local});
+            } else if (n.extensions.count("EXT_mesh_gpu_instancing")) {
+                ctx.warnings->push_back(ctx.file + ": " + where + ": EXT_mesh_gpu_instancing on a node without a mesh; ignored");
             }
             if (n.camera >= 0 || n.camera < -1) {
                 if (!inRange(n.camera, doc.cameras.size()))

@@ -97,9 +97,10 @@ struct Mesh {
 // A mesh placed in the world by the flattened node hierarchy.
 struct MeshInstance {
     int mesh = 0;
-    glm::mat4 world{1.0f};  // node chain composed; may have a negative determinant (mirror)
+    glm::mat4 world{1.0f};  // node chain composed (· local); may have a negative determinant (mirror)
     std::string nodeName;
     int node = -1;  // index into Model::nodes (-1: built-in models, which have no node graph)
+    glm::mat4 local{1.0f};  // EXT_mesh_gpu_instancing: this instance's transform under its node
 };
 
 // A glTF node as the file defines it, kept so animations can re-pose the hierarchy at any time.

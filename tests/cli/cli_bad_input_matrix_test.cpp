@@ -274,6 +274,14 @@ const std::vector<BadInput> kCases = {
      },
      {"m.gltf", "meshes[0] primitives[0]: KHR_draco_mesh_compression",
       "bufferView 2 is not a decodable Draco mesh"}},
+    {"InstancingRotationOfTheWrongType",
+     [](const fs::path& d) {
+         json g = triangleGltf();  // accessor 0 is the triangle's 3 VEC3 positions
+         g["extensionsUsed"] = {"EXT_mesh_gpu_instancing"};
+         g["nodes"][0]["extensions"]["EXT_mesh_gpu_instancing"] = {{"attributes", {{"ROTATION", 0}}}};
+         return renderGltf(d, g);
+     },
+     {"m.gltf", "nodes[0]: EXT_mesh_gpu_instancing", "accessor 0 (ROTATION)", "VEC4"}},
     {"ZeroVertices",
      [](const fs::path& d) {
          json g = triangleGltf();
