@@ -179,7 +179,7 @@ Model loadGltf(const std::filesystem::path& path, const GltfLoadOptions& options
     gltf::convertMaterials(ctx, model);
     model.meshes.reserve(doc.meshes.size());
     for (size_t i = 0; i < doc.meshes.size(); ++i) model.meshes.push_back(gltf::convertMesh(ctx, i, model.materials));
-    gltf::flattenScene(ctx, model);
+    gltf::flattenScene(ctx, gltf::pickScene(ctx, options), model);
     gltf::convertAnimations(ctx, model);
     return model;
 }

@@ -2,6 +2,8 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
+#include <string>
 
 #include "assets/model.h"
 
@@ -12,8 +14,12 @@ namespace pbr {
 // node cycles, required extensions pbrender lacks.
 // Buffer and image URIs follow the file-access policy of gltf_file_access.h: inside the model's
 // folder tree unless `allowExternalPaths`.
+// `sceneIndex` or `sceneName` (at most one) picks which of the file's scenes is drawn; by default
+// the file's `scene`, else scene 0. A scene the file lacks is an InputError listing its scenes.
 struct GltfLoadOptions {
     bool allowExternalPaths = false;
+    std::optional<size_t> sceneIndex;
+    std::string sceneName;
 };
 Model loadGltf(const std::filesystem::path& path, const GltfLoadOptions& options = {});
 

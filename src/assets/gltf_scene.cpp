@@ -95,7 +95,35 @@ Node readNode(const Context& ctx, size_t index) {
     return node;
 }
 
-void flattenScene(const Context& ctx, Model& model) {
+int pickScene(const Context& ctx, const GltfLoadOptions& options) {
+    const std::vector<tinygltf::Scene>& scenes = ctx.doc.scenes;
+    auto listed = [&] {
+        std::string s;
+        for (size_t i = 0; i < scenes.size(); ++i) s += (i ? ", " : "") + element("scenes", i, scenes[i].name);
+        return scenes.empty() ? std::string("the file has no scenes") : "the file has " + s;
+    };
+    const std::string asked = " (asked for by the scene file's models[].scene)";
+    if (options.sceneIndex) {
+        if (*options.sceneIndex >= scenes.size())
+            fail(ctx, "scenes", "no scene " + std::to_string(*options.sceneIndex) + ": " + listed() + asked);
+        return int(*options.sceneIndex);
+    }
+    if (!options.sceneName.empty()) {
+        for (size_t i = 0; i < scenes.size(); ++i)
+            if (scenes[i].name == options.sceneName) return int(i);
+        fail(ctx, "scenes", "no scene named \"" + options.sceneName + "\": " + listed() + asked);
+    }
+    if (ctx.doc.defaultScene >= 0 || !scenes.empty()) {
+        const int scene = ctx.doc.defaultScene >= 0 ? ctx.doc.defaultScene : 0;
+        if (!inRange(scene, scenes.size()))
+            fail(ctx, "scene",
+                 "scene " + std::to_string(scene) + " out of range (" + std::to_string(scenes.size()) + " scenes)");
+        return scene;
+    }
+    return -1;
+}
+
+void flattenScene(const Context& ctx, int scene, Model& model) {
     const tinygltf::Model& doc = ctx.doc;
     const size_t nodeCount = doc.nodes.size();
     for (size_t i = 0; i < nodeCount; ++i)
@@ -112,11 +140,7 @@ void flattenScene(const Context& ctx, Model& model) {
 
     std::vector<int> roots;
     std::string rootsWhere;
-    if (doc.defaultScene >= 0 || !doc.scenes.empty()) {
-        const int scene = doc.defaultScene >= 0 ? doc.defaultScene : 0;
-        if (!inRange(scene, doc.scenes.size()))
-            fail(ctx, "scene", "scene " + std::to_string(scene) + " out of range (" +
-                                   std::to_string(doc.scenes.size()) + " scenes)");
+    if (scene >= 0) {
         roots = doc.scenes[size_t(scene)].nodes;
         rootsWhere = element("scenes", size_t(scene), doc.scenes[size_t(scene)].name);
         for (int r : roots)

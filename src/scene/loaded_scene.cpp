@@ -46,7 +46,10 @@ LoadedScene loadScene(const Scene& scene, RenderStats& stats, size_t memoryCeili
     for (const ModelDesc& desc : scene.models) {
         PlacedModel placed;
         placed.visible = desc.visible;
-        placed.model = desc.builtin.empty() ? loadGltf(desc.path, {.allowExternalPaths = scene.allowExternalPaths}) : makeBuiltinModel(desc.builtin);
+        placed.model = desc.builtin.empty() ? loadGltf(desc.path, {.allowExternalPaths = scene.allowExternalPaths,
+                                                                   .sceneIndex = desc.gltfSceneIndex,
+                                                                   .sceneName = desc.gltfSceneName})
+                                            : makeBuiltinModel(desc.builtin);
         for (const std::string& warning : placed.model.warnings) log::warn(warning);
         applyMaterialOverrides(placed.model, desc.materials, scene.sourceFile);
         placed.transform = desc.transform.toMatrix();

@@ -64,6 +64,9 @@ struct ModelDesc {
     Transform transform;
     bool visible = true;
     std::vector<MaterialOverride> materials;
+    // Which of the glTF file's scenes: by index or by name (at most one); default its `scene`.
+    std::optional<size_t> gltfSceneIndex;
+    std::string gltfSceneName;
 };
 
 // A light from the scene file. Point and spot use the thesis's attenuation (r0 / max(r, 1e-4))²;

@@ -77,6 +77,8 @@ json modelToJson(const ModelDesc& m) {
     j["transform"] = transformToJson(m.transform);
     j["visible"] = m.visible;
     if (!m.materials.empty()) j["materials"] = materialsToJson(m.materials);
+    if (m.gltfSceneIndex) j["scene"] = *m.gltfSceneIndex;
+    else if (!m.gltfSceneName.empty()) j["scene"] = m.gltfSceneName;
     return j;
 }
 

@@ -12,7 +12,7 @@ namespace pbr {
 
 namespace {
 
-const std::vector<std::string> kModelKeys = {"path", "builtin", "transform", "visible", "materials"};
+const std::vector<std::string> kModelKeys = {"path", "builtin", "transform", "visible", "materials", "scene"};
 const std::vector<std::string> kTransformKeys = {"translation", "rotation", "scale", "matrix"};
 const std::vector<std::string> kMaterialKeys = {
     "name",           "index",           "baseColor",         "metallic",
@@ -131,6 +131,21 @@ std::vector<MaterialOverride> parseMaterials(ParseContext& ctx, const json& v,
     return out;
 }
 
+// "scene": an index (integer >= 0) or a name (non-empty string) of one of the glTF file's scenes;
+// whether the file has it is checked when the file is loaded.
+void parseGltfScene(Diagnostics& d, const json& v, const std::string& ptr, bool builtin, ModelDesc& m) {
+    if (v.is_number_unsigned() || (v.is_number_integer() && v.get<long long>() >= 0)) {
+        m.gltfSceneIndex = v.get<size_t>();
+    } else if (v.is_string() && !v.get<std::string>().empty()) {
+        m.gltfSceneName = v.get<std::string>();
+    } else {
+        d.error(ptr, std::string("expected a glTF scene index (an integer >= 0) or name (a non-empty string), got ") +
+                         (v.is_string() ? "an empty string" : v.dump()));
+        return;
+    }
+    if (builtin) d.error(ptr, "'scene' picks one of a glTF file's scenes; built-in models have none");
+}
+
 ModelDesc parseModel(ParseContext& ctx, const json& v, const std::string& ptr) {
     Diagnostics& d = ctx.diag;
     ModelDesc m;
@@ -152,6 +167,7 @@ ModelDesc parseModel(ParseContext& ctx, const json& v, const std::string& ptr) {
             else m.builtin = *name;
         }
     }
+    if (const json* scene = r.get("scene")) parseGltfScene(d, *scene, r.at("scene"), builtin != nullptr, m);
     if (const json* t = r.get("transform")) m.transform = parseTransform(ctx, *t, r.at("transform"));
     r.boolean("visible", m.visible);
     if (const json* mats = r.get("materials")) m.materials = parseMaterials(ctx, *mats, r.at("materials"));

@@ -37,6 +37,8 @@ inline void expectSameScene(const Scene& a, const Scene& b) {
         EXPECT_EQ(x.path, y.path);
         EXPECT_EQ(x.builtin, y.builtin);
         EXPECT_EQ(x.visible, y.visible);
+        EXPECT_EQ(x.gltfSceneIndex, y.gltfSceneIndex);
+        EXPECT_EQ(x.gltfSceneName, y.gltfSceneName);
         EXPECT_EQ(x.transform.translation, y.transform.translation);
         EXPECT_EQ(x.transform.rotation, y.transform.rotation);
         EXPECT_EQ(x.transform.scale, y.transform.scale);

@@ -102,6 +102,11 @@ const std::vector<BadScene> kBadScenes = {
      {},
      ":/models/0/visible",
      "expected true or false, got number"},
+    {"scene_negative", model(R"("scene": -1)"), {}, ":/models/0/scene",
+     "expected a glTF scene index (an integer >= 0) or name (a non-empty string), got -1"},
+    {"scene_empty_name", model(R"("scene": "")"), {}, ":/models/0/scene", "got an empty string"},
+    {"scene_fraction", model(R"("scene": 1.5)"), {}, ":/models/0/scene", "got 1.5"},
+    {"scene_on_builtin", model(R"("scene": 0)"), {}, ":/models/0/scene", "built-in models have none"},
     // Material overrides.
     {"roughness_high",
      material(R"("roughness": 1.5)"),

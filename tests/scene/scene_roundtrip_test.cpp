@@ -25,7 +25,7 @@ json richScene(const fs::path& dir) {
         "version": 1,
         "description": "every feature",
         "models": [
-            {"path": "model.gltf",
+            {"path": "model.gltf", "scene": "Main",
              "transform": {"translation": [1, 2, 3], "rotation": [10, 20, 30], "scale": 2},
              "materials": {"Helmet": {"roughness": 0.25, "metallic": 1, "baseColor": [1, 0.5, 0.25],
                                       "emissive": [1, 1, 0], "emissiveStrength": 4,
@@ -68,6 +68,8 @@ TEST(SceneRoundTrip, RichSceneSurvivesDumpAndParse) {
 
     // Spot checks that the values are the ones written, resolved.
     EXPECT_EQ(first.models[0].path, dir.path / "model.gltf");
+    EXPECT_EQ(first.models[0].gltfSceneName, "Main");
+    EXPECT_EQ(dumped["models"][0]["scene"], "Main");
     EXPECT_EQ(first.models[0].materials[0].alphaMode, AlphaMode::Mask);
     EXPECT_EQ(first.models[0].materials[0].baseColorFactor, glm::vec4(1, 0.5f, 0.25f, 1));
     EXPECT_EQ(first.models[0].transform.scale, glm::vec3(2.0f));
