@@ -5,6 +5,8 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
+#include "assets/gltf_instancing.h"
+
 namespace pbr::gltf {
 namespace {
 
@@ -93,7 +95,35 @@ Node readNode(const Context& ctx, size_t index) {
     return node;
 }
 
-void flattenScene(const Context& ctx, Model& model) {
+int pickScene(const Context& ctx, const GltfLoadOptions& options) {
+    const std::vector<tinygltf::Scene>& scenes = ctx.doc.scenes;
+    auto listed = [&] {
+        std::string s;
+        for (size_t i = 0; i < scenes.size(); ++i) s += (i ? ", " : "") + element("scenes", i, scenes[i].name);
+        return scenes.empty() ? std::string("the file has no scenes") : "the file has " + s;
+    };
+    const std::string asked = " (asked for by the scene file's models[].scene)";
+    if (options.sceneIndex) {
+        if (*options.sceneIndex >= scenes.size())
+            fail(ctx, "scenes", "no scene " + std::to_string(*options.sceneIndex) + ": " + listed() + asked);
+        return int(*options.sceneIndex);
+    }
+    if (!options.sceneName.empty()) {
+        for (size_t i = 0; i < scenes.size(); ++i)
+            if (scenes[i].name == options.sceneName) return int(i);
+        fail(ctx, "scenes", "no scene named \"" + options.sceneName + "\": " + listed() + asked);
+    }
+    if (ctx.doc.defaultScene >= 0 || !scenes.empty()) {
+        const int scene = ctx.doc.defaultScene >= 0 ? ctx.doc.defaultScene : 0;
+        if (!inRange(scene, scenes.size()))
+            fail(ctx, "scene",
+                 "scene " + std::to_string(scene) + " out of range (" + std::to_string(scenes.size()) + " scenes)");
+        return scene;
+    }
+    return -1;
+}
+
+void flattenScene(const Context& ctx, int scene, Model& model) {
     const tinygltf::Model& doc = ctx.doc;
     const size_t nodeCount = doc.nodes.size();
     for (size_t i = 0; i < nodeCount; ++i)
@@ -110,11 +140,7 @@ void flattenScene(const Context& ctx, Model& model) {
 
     std::vector<int> roots;
     std::string rootsWhere;
-    if (doc.defaultScene >= 0 || !doc.scenes.empty()) {
-        const int scene = doc.defaultScene >= 0 ? doc.defaultScene : 0;
-        if (!inRange(scene, doc.scenes.size()))
-            fail(ctx, "scene", "scene " + std::to_string(scene) + " out of range (" +
-                                   std::to_string(doc.scenes.size()) + " scenes)");
+    if (scene >= 0) {
         roots = doc.scenes[size_t(scene)].nodes;
         rootsWhere = element("scenes", size_t(scene), doc.scenes[size_t(scene)].name);
         for (int r : roots)
@@ -151,7 +177,12 @@ void flattenScene(const Context& ctx, Model& model) {
                     fail(ctx, where, "mesh " + std::to_string(n.mesh) + " out of range (" +
                                          std::to_string(doc.meshes.size()) + " meshes)");
                 // A mirroring world (negative determinant) stays as it is; the renderer flips winding.
-                model.instances.push_back({n.mesh, world, n.name, node});
+                const std::vector<glm::mat4> perInstance = instanceTransforms(ctx, size_t(node));
+                if (perInstance.empty()) model.instances.push_back({n.mesh, world, n.name, node});
+                for (const glm::mat4& local : perInstance)
+                    model.instances.push_back({n.mesh, world * local, n.name, node, local});
+            } else if (n.extensions.count("EXT_mesh_gpu_instancing")) {
+                ctx.warnings->push_back(ctx.file + ": " + where + ": EXT_mesh_gpu_instancing on a node without a mesh; ignored");
             }
             if (n.camera >= 0 || n.camera < -1) {
                 if (!inRange(n.camera, doc.cameras.size()))

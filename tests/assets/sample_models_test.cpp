@@ -7,6 +7,7 @@
 #include "asset_root.h"
 #include "assets/gltf_loader.h"
 #include "core/error.h"
+#include "load_error.h"
 #include "unsupported_extensions.h"
 
 namespace pbr {
@@ -16,21 +17,7 @@ using ::testing::HasSubstr;
 
 std::filesystem::path modelsRoot() { return test::assetRoot() / "models"; }
 
-#define REQUIRE_ASSETS()                                                                              \
-    if (test::assetRoot().empty())                                                                    \
-    GTEST_SKIP() << "shared test assets not found: set PBRENDER_ASSET_ROOT (or configure with "       \
-                    "-DPBRENDER_ASSET_ROOT) to the folder holding models/"
-
 Model load(const std::string& relative) { return loadGltf(modelsRoot() / relative); }
-
-std::string loadErrorOf(const std::filesystem::path& path) {
-    try {
-        loadGltf(path);
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    return "(loaded without an InputError)";
-}
 
 TEST(SampleModels, EveryModelLoads) {
     REQUIRE_ASSETS();
@@ -41,7 +28,7 @@ TEST(SampleModels, EveryModelLoads) {
         ++files;
         SCOPED_TRACE(entry.path().string());
         if (const std::string needs = test::notYetSupportedRequirement(entry.path()); !needs.empty()) {
-            EXPECT_THAT(loadErrorOf(entry.path()), HasSubstr("requires unsupported extension " + needs));
+            EXPECT_THAT(test::loadError(entry.path()), HasSubstr("requires unsupported extension " + needs));
             ++rejected;
             continue;
         }

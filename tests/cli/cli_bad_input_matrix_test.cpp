@@ -264,6 +264,24 @@ const std::vector<BadInput> kCases = {
          return renderGltf(d, g);
      },
      {"m.gltf", "nodes[0]", "translation[0]", "not a finite 32-bit float"}},
+    {"CorruptDracoBuffer",
+     [](const fs::path& d) {
+         json g = withExtraBytes("DRACO\x02\x02\x01\x01\x00garbage-not-a-mesh.....");
+         g["extensionsUsed"] = g["extensionsRequired"] = {"KHR_draco_mesh_compression"};
+         g["meshes"][0]["primitives"][0]["extensions"]["KHR_draco_mesh_compression"] = {
+             {"bufferView", 2}, {"attributes", {{"POSITION", 0}}}};
+         return renderGltf(d, g);
+     },
+     {"m.gltf", "meshes[0] primitives[0]: KHR_draco_mesh_compression",
+      "bufferView 2 is not a decodable Draco mesh"}},
+    {"InstancingRotationOfTheWrongType",
+     [](const fs::path& d) {
+         json g = triangleGltf();  // accessor 0 is the triangle's 3 VEC3 positions
+         g["extensionsUsed"] = {"EXT_mesh_gpu_instancing"};
+         g["nodes"][0]["extensions"]["EXT_mesh_gpu_instancing"] = {{"attributes", {{"ROTATION", 0}}}};
+         return renderGltf(d, g);
+     },
+     {"m.gltf", "nodes[0]: EXT_mesh_gpu_instancing", "accessor 0 (ROTATION)", "VEC4"}},
     {"ZeroVertices",
      [](const fs::path& d) {
          json g = triangleGltf();
