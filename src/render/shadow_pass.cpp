@@ -18,10 +18,10 @@ namespace {
 constexpr float kDepthBiasSlope = 1.5f;
 constexpr float kDepthBiasConstant = 1.0f;
 
-gpu::GraphicsPipelineDesc depthOnly(const Pipelines& forward) {
+gpu::GraphicsPipelineDesc depthOnly(vk::PipelineLayout layout) {
     gpu::GraphicsPipelineDesc desc;
     desc.vertexSpirv = shadow_vert_spv;
-    desc.layout = *forward.layout;
+    desc.layout = layout;
     desc.bindings = {{0, sizeof(Vertex), vk::VertexInputRate::eVertex}};
     desc.attributes = {{0, 0, vk::Format::eR32G32B32Sfloat, uint32_t(offsetof(Vertex, position))},
                        {3, 0, vk::Format::eR32G32Sfloat, uint32_t(offsetof(Vertex, uv0))},
@@ -39,11 +39,18 @@ gpu::GraphicsPipelineDesc depthOnly(const Pipelines& forward) {
 
 }  // namespace
 
-ShadowPipelines::ShadowPipelines(const gpu::Context& ctx, const Pipelines& forward) {
-    gpu::GraphicsPipelineDesc desc = depthOnly(forward);
-    opaque = gpu::createGraphicsPipeline(ctx.device(), desc);
-    desc.fragmentSpirv = shadow_mask_frag_spv;
-    masked = gpu::createGraphicsPipeline(ctx.device(), desc);
+ShadowPipelines::ShadowPipelines(const gpu::Context& ctx, const Pipelines& forward)
+    : ctx_(ctx), layout_(*forward.layout) {
+    opaque_ = gpu::createGraphicsPipeline(ctx.device(), depthOnly(layout_));
+}
+
+vk::Pipeline ShadowPipelines::masked() {
+    if (!*masked_) {
+        gpu::GraphicsPipelineDesc desc = depthOnly(layout_);
+        desc.fragmentSpirv = shadow_mask_frag_spv;
+        masked_ = gpu::createGraphicsPipeline(ctx_.device(), desc);
+    }
+    return *masked_;
 }
 
 ShadowMaps::ShadowMaps(const gpu::Context& ctx) {
@@ -81,7 +88,7 @@ void ShadowMaps::useImage(const gpu::Context& ctx, int size, int layers) {
     layers_ = layers;
 }
 
-void ShadowMaps::render(gpu::Context& ctx, const ShadowPipelines* pipes, vk::PipelineLayout layout,
+void ShadowMaps::render(gpu::Context& ctx, ShadowPipelines* pipes, vk::PipelineLayout layout,
                         std::span<const Draw> draws, std::span<const shader::ShadowView> views, int mapSize) {
     PBR_CHECK(views.size() <= size_t(shader::kMaxShadowLayers), "too many shadow layers");
     if (views.empty() && placeholderReady_) return;
@@ -106,7 +113,7 @@ void ShadowMaps::render(gpu::Context& ctx, const ShadowPipelines* pipes, vk::Pip
                 vk::Pipeline bound{};
                 for (const Draw& d : draws) {
                     if (d.blend) continue;
-                    const vk::Pipeline wanted = d.masked ? *pipes->masked : *pipes->opaque;
+                    const vk::Pipeline wanted = d.masked ? pipes->masked() : pipes->opaque();
                     if (wanted != bound) cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, bound = wanted);
                     if (d.masked) cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, layout, 1, {d.material}, {});
                     const DrawConstants constants{d.constants.model, views[size_t(layer)].viewProj};

@@ -18,11 +18,20 @@ namespace pbr {
 constexpr vk::Format kShadowFormat = vk::Format::eD32Sfloat;
 
 // Depth-only pipelines, built on the forward pass's layout so the masked one reads the material
-// set. Push constants reuse DrawConstants' 128 bytes as {model, light view-projection}.
-struct ShadowPipelines {
+// set. Push constants reuse DrawConstants' 128 bytes as {model, light view-projection}. The
+// masked one is built on first use: pipeline creation JIT-compiles on lavapipe (~20 ms), and
+// most scenes have no alpha-masked material.
+class ShadowPipelines {
+public:
     ShadowPipelines(const gpu::Context& ctx, const Pipelines& forward);
-    vk::raii::Pipeline opaque = nullptr;  // no fragment stage
-    vk::raii::Pipeline masked = nullptr;  // alpha-mask discard (shadow_mask.frag)
+    vk::Pipeline opaque() const { return *opaque_; }  // no fragment stage
+    vk::Pipeline masked();                             // alpha-mask discard (shadow_mask.frag)
+
+private:
+    const gpu::Context& ctx_;
+    vk::PipelineLayout layout_;
+    vk::raii::Pipeline opaque_ = nullptr;
+    vk::raii::Pipeline masked_ = nullptr;
 };
 
 class ShadowMaps {
@@ -31,7 +40,7 @@ public:
 
     // Fills the layers of `views` from `draws` (blended draws cast no shadow) and leaves the
     // image ready for sampling. With no views it binds a one-texel placeholder nothing reads.
-    void render(gpu::Context& ctx, const ShadowPipelines* pipes, vk::PipelineLayout layout, std::span<const Draw> draws,
+    void render(gpu::Context& ctx, ShadowPipelines* pipes, vk::PipelineLayout layout, std::span<const Draw> draws,
                 std::span<const shader::ShadowView> views, int mapSize);
 
     vk::ImageView view() const { return *image_.view; }

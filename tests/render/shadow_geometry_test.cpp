@@ -151,4 +151,61 @@ TEST(ShadowSwitches, ALightWithShadowOffCastsNone) {
     EXPECT_TRUE(bitIdentical(perLightOff, render(scene)));
 }
 
+// An alpha-masked quad casts a shadow only where it is drawn: the quad's COLOR_0 alpha rises from
+// 0 at x = −1 to 1 at x = +1 and the cutoff is 0.5, so only its x > 0 half blocks the light. It
+// lies 1 above the floor, facing up; the light travels along (0.5, −1, 0), so the floor point p is
+// lit through the quad at x = p.x − 0.5. Floor pixels the camera sees (beside the quad or through
+// its cut-out half) are judged away from the cutoff line and the quad's edges.
+TEST(ShadowSwitches, AnAlphaMaskedQuadShadowsOnlyWhereItIsDrawn) {
+    pbr::Scene scene = darkSphereScene(kSize);
+    scene.models = {gltfModel(writeQuadGltf(testDir(), true))};
+    pbr::MaterialOverride& m = material0(scene);
+    m.alphaMode = pbr::AlphaMode::Mask;
+    m.alphaCutoff = 0.5f;
+    scene.models[0].transform.rotation = glm::angleAxis(glm::radians(-90.0f), glm::vec3(1, 0, 0));
+    scene.models[0].transform.translation = {0.0f, 1.0f, 0.0f};
+    pbr::ModelDesc floor;
+    floor.builtin = "plane";
+    floor.transform.scale = glm::vec3(2.0f);
+    scene.models.push_back(floor);
+    scene.camera.position = {0.0f, 8.0f, 0.01f};
+    scene.camera.target = {0.0f, 0.0f, 0.0f};
+    scene.camera.up = {0.0f, 0.0f, -1.0f};
+    scene.camera.fovDeg = 30.0f;
+    scene.lights = {light(pbr::LightType::Directional, {}, {0.5f, -1.0f, 0.0f})};
+    const pbr::Image shadowed = render(scene);
+    scene.render.shadows = false;
+    const pbr::Image unshadowed = render(scene);
+    const pbr::CameraMatrices cam = cameraOf(scene, kSize, kSize);
+    constexpr double kEdge = 0.08;  // world units kept from the cutoff line and the quad's edges
+    // Where a line crosses the quad's plane y = 1: 1 = solid, 0 = cut out or beside it, -1 = near an edge.
+    const auto coverage = [&](double x, double z) {
+        if (std::abs(z) > 1.0 + kEdge || std::abs(x) > 1.0 + kEdge) return 0;
+        if (std::abs(z) > 1.0 - kEdge || std::abs(x) > 1.0 - kEdge || std::abs(x) < kEdge) return -1;
+        return x > 0.0 ? 1 : 0;
+    };
+    int inShadow = 0, lit = 0, bad = 0;
+    for (int y = 0; y < kSize; ++y)
+        for (int x = 0; x < kSize; ++x) {
+            const Ray ray = pixelRay(cam, x, y, kSize, kSize);
+            const glm::dvec3 o(ray.origin), d(ray.dir);
+            const glm::dvec3 atQuad = o + d * ((1.0 - o.y) / d.y);
+            if (coverage(atQuad.x, atQuad.z) != 0) continue;  // the camera sees the quad there (or nearly)
+            const glm::dvec3 p = o - d * (o.y / d.y);
+            if (std::abs(p.x) > 1.8 || std::abs(p.z) > 1.8) continue;
+            const int blocker = coverage(p.x - 0.5, p.z);
+            if (blocker < 0) continue;
+            const double with = pixel(shadowed, x, y).g, without = pixel(unshadowed, x, y).g;
+            const bool ok = blocker == 1 ? with <= 0.01 * without : std::abs(with - without) <= 1e-5 * without;
+            (blocker == 1 ? inShadow : lit)++;
+            if (!ok && ++bad <= 5)
+                ADD_FAILURE() << "floor " << p.x << ", " << p.z << ": " << (blocker ? "should be in shadow" : "should be lit")
+                              << ", got " << with << " of " << without;
+        }
+    std::printf("[masked shadow] %d shadowed and %d lit floor pixels judged, %d wrong\n", inShadow, lit, bad);
+    EXPECT_GT(inShadow, 300);
+    EXPECT_GT(lit, 1000);
+    EXPECT_EQ(bad, 0);
+}
+
 }  // namespace
