@@ -13,6 +13,26 @@ static_assert(sizeof(shader::ShadowView) == 80, "std430 layout of ShadowView");
 
 namespace {
 
+// The bytes that decide a shadow image's content; empty when it must be redrawn regardless.
+std::vector<std::byte> contentKey(std::span<const Draw> draws, std::span<const shader::ShadowView> views) {
+    std::vector<std::byte> key;
+    const auto append = [&key](const auto& value) {
+        const auto* bytes = reinterpret_cast<const std::byte*>(&value);
+        key.insert(key.end(), bytes, bytes + sizeof value);
+    };
+    for (const shader::ShadowView& view : views) append(view);
+    for (const Draw& d : draws) {
+        if (d.blend) continue;
+        if (d.masked) return {};
+        append(static_cast<VkBuffer>(d.vertices));
+        append(static_cast<VkBuffer>(d.indices));
+        append(d.indexCount);
+        append(d.constants.model);
+    }
+    append(views.size());  // non-empty even without views: the placeholder is a content too
+    return key;
+}
+
 // Slope-scaled bias in the depth pass, on top of the receiver's normal offset (shadows.glsl):
 // the offset handles surfaces facing the light, the slope term the steep ones.
 constexpr float kDepthBiasSlope = 1.5f;
@@ -70,7 +90,7 @@ ShadowMaps::ShadowMaps(const gpu::Context& ctx) {
 
 void ShadowMaps::useImage(const gpu::Context& ctx, int size, int layers) {
     if (size == size_ && layers == layers_) return;
-    placeholderReady_ = false;
+    drawn_.clear();
     layerViews_.clear();
     image_ = gpu::createImage(ctx, {.format = kShadowFormat,
                                     .extent = {uint32_t(size), uint32_t(size)},
@@ -91,7 +111,8 @@ void ShadowMaps::useImage(const gpu::Context& ctx, int size, int layers) {
 void ShadowMaps::render(gpu::Context& ctx, ShadowPipelines* pipes, vk::PipelineLayout layout,
                         std::span<const Draw> draws, std::span<const shader::ShadowView> views, int mapSize) {
     PBR_CHECK(views.size() <= size_t(shader::kMaxShadowLayers), "too many shadow layers");
-    if (views.empty() && placeholderReady_) return;
+    std::vector<std::byte> key = contentKey(draws, views);
+    if (!key.empty() && key == drawn_ && size_ == (views.empty() ? 1 : mapSize)) return;
     PBR_CHECK(views.empty() || pipes, "shadow layers without depth pipelines");
     const int size = views.empty() ? 1 : mapSize;
     useImage(ctx, size, std::max<int>(int(views.size()), 1));
@@ -128,7 +149,7 @@ void ShadowMaps::render(gpu::Context& ctx, ShadowPipelines* pipes, vk::PipelineL
         gpu::transition(cmd, image_, vk::ImageLayout::eDepthAttachmentOptimal,
                         vk::ImageLayout::eShaderReadOnlyOptimal, vk::ImageAspectFlagBits::eDepth);
     });
-    placeholderReady_ = views.empty();
+    drawn_ = std::move(key);
 }
 
 }  // namespace pbr

@@ -40,6 +40,9 @@ public:
 
     // Fills the layers of `views` from `draws` (blended draws cast no shadow) and leaves the
     // image ready for sampling. With no views it binds a one-texel placeholder nothing reads.
+    // Nothing is redrawn when the views and the casters are those of the last call (a camera
+    // turntable moves neither); masked casters are always redrawn, as their material uniforms
+    // (the alpha cutoff) may have changed in place.
     void render(gpu::Context& ctx, ShadowPipelines* pipes, vk::PipelineLayout layout, std::span<const Draw> draws,
                 std::span<const shader::ShadowView> views, int mapSize);
 
@@ -55,7 +58,7 @@ private:
     vk::raii::Sampler sampler_ = nullptr;          // bilinear depth comparison (2×2 PCF per tap)
     gpu::Buffer views_;                             // kMaxShadowLayers ShadowView
     int size_ = 0, layers_ = 0;
-    bool placeholderReady_ = false;  // the 1-texel placeholder is cleared and readable
+    std::vector<std::byte> drawn_;  // what the image holds: views and casters (empty: unknown)
 };
 
 }  // namespace pbr
