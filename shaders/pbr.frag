@@ -3,6 +3,7 @@
 #include "shared/gpu_types.h"
 #include "shared/brdf.h"
 #include "shared/ibl.glsl"
+#include "shared/material_layers.h"
 #include "shared/shading_terms.glsl"
 
 layout(location = 0) in vec3 inWorldPos;
@@ -25,72 +26,7 @@ layout(set = 1, binding = kBindingMaterialTextures) uniform sampler2D textures[k
 
 layout(location = 0) out vec4 outColor;
 
-bool hasTexture(int slot) { return (material.texCoordB.y & (1 << slot)) != 0; }
-
-vec2 slotUv(int slot, int set) {
-    vec2 uv = set == 1 ? inUv1 : inUv0;
-    vec4 r0 = material.uvTransform[slot * 2], r1 = material.uvTransform[slot * 2 + 1];
-    return vec2(dot(r0.xyz, vec3(uv, 1.0)), dot(r1.xyz, vec3(uv, 1.0)));
-}
-
-vec4 sampleSlot(int slot, int set) { return texture(textures[slot], slotUv(slot, set)); }
-
-struct Surface {
-    vec3 baseColor;
-    float alpha;
-    float metallic;
-    float roughness;
-    float occlusion;
-    vec3 emissive;
-    vec3 n;        // shading normal (world)
-    vec3 ng;       // geometric (interpolated, face-oriented) normal
-    vec3 tangent;  // world tangent (for the debug view)
-    float normalLength;  // length of the mip-filtered normal-map texel (1 without a normal map)
-};
-
-Surface readSurface() {
-    Surface s;
-    vec4 base = material.baseColorFactor * inColor;
-    if (hasTexture(kTexBaseColor)) base *= sampleSlot(kTexBaseColor, material.texCoordA.x);
-    s.baseColor = base.rgb;
-    s.alpha = base.a;
-    s.metallic = material.params.x;
-    s.roughness = material.params.y;
-    if (hasTexture(kTexMetallicRoughness)) {
-        vec4 mr = sampleSlot(kTexMetallicRoughness, material.texCoordA.y);
-        s.roughness *= mr.g;
-        s.metallic *= mr.b;
-    }
-    s.metallic = clamp(s.metallic, 0.0, 1.0);
-    s.roughness = clamp(s.roughness, 0.0, 1.0);
-    s.occlusion = 1.0;
-    if (hasTexture(kTexOcclusion))
-        s.occlusion = 1.0 + material.params.w * (sampleSlot(kTexOcclusion, material.texCoordA.w).r - 1.0);
-    s.emissive = material.emissive.rgb;
-    if (hasTexture(kTexEmissive)) s.emissive *= sampleSlot(kTexEmissive, material.texCoordB.x).rgb;
-
-    vec3 n = normalize(inNormal);
-    vec3 t = inTangent.xyz;
-    s.tangent = length(t) > 0.0 ? normalize(t - n * dot(n, t)) : vec3(0.0);
-    vec3 b = cross(n, s.tangent) * (inTangent.w < 0.0 ? -1.0 : 1.0);
-    // A back face of a double-sided material is the same sheet seen from behind: its surface
-    // normals are the negated front ones, so the whole tangent frame flips (not only n).
-    if (!gl_FrontFacing) {
-        n = -n;
-        s.tangent = -s.tangent;
-        b = -b;
-    }
-    s.ng = n;
-    s.normalLength = 1.0;
-    if (hasTexture(kTexNormal) && material.texCoordB.z != 0 && length(t) > 0.0) {
-        vec3 tn = sampleSlot(kTexNormal, material.texCoordA.z).xyz * 2.0 - 1.0;
-        s.normalLength = length(tn);
-        tn.xy *= material.params.z;
-        n = normalize(mat3(s.tangent, b, n) * tn);
-    }
-    s.n = n;
-    return s;
-}
+#include "shared/material_surface.glsl"
 
 // Radiance arriving from light i at p (colour × attenuation) and the direction toward it.
 vec3 incidentLight(GpuLight light, vec3 p, out vec3 l) {
@@ -127,6 +63,9 @@ vec3 incidentLight(GpuLight light, vec3 p, out vec3 l) {
     return light.colorR0.rgb * attenuation;
 }
 
+// A row of the BRDF table (shaders/brdf_lut.comp): split-sum (A, B) and the sheen albedo.
+vec4 brdfTable(float NoV, float roughness) { return texture(brdfLut, vec2(NoV, roughness)); }
+
 void main() {
     Surface s = readSurface();
     int alphaMode = int(material.alpha.y);
@@ -136,13 +75,19 @@ void main() {
     vec3 v = normalize(frame.cameraPos.xyz - inWorldPos);
     vec3 n = s.n;
     float NoV = max(dot(n, v), kMinDot);
-    vec3 f0 = baseF0(s.baseColor, s.metallic);
+    vec3 f0 = layeredF0(s.baseColor, s.metallic, s.dielectricF0, s.specularWeight);
+    vec3 f90 = layeredF90(s.metallic, s.specularWeight);
     int features = frame.features.x;
     float roughness = s.roughness;  // after specular anti-aliasing (the material's is s.roughness)
+    float coatRoughness = s.clearcoatRoughness;
     if ((features & kFeatureSpecularAntiAliasing) != 0) {
         float alpha2 = roughness * roughness * roughness * roughness;
         alpha2 = toksvigAlpha2(geometricAaAlpha2(s.ng, alpha2), s.normalLength);
         roughness = sqrt(sqrt(alpha2));
+        if (s.clearcoat > 0.0) {
+            float coatAlpha2 = geometricAaAlpha2(s.ng, coatRoughness * coatRoughness * coatRoughness * coatRoughness);
+            coatRoughness = sqrt(sqrt(coatAlpha2));
+        }
     }
     float alphaR = roughness * roughness;
     bool multipleScattering = (features & kFeatureMultipleScattering) != 0;
@@ -150,7 +95,36 @@ void main() {
     if (multipleScattering && frame.features.y != 0) compensation = energyCompensation(brdfLut, f0, NoV, roughness);
     vec3 iblCompensation = compensation;
 
-    vec3 directDiffuse = vec3(0.0), directSpecular = vec3(0.0);
+    // The layers (shared/material_layers.h); their albedo tables are bound whenever a material
+    // has a coat or a sheen (Renderer: needsBrdfTable).
+    LayeredSurface layered;
+    layered.baseColor = s.baseColor;
+    layered.metallic = s.metallic;
+    layered.roughness = roughness;
+    layered.f0 = f0;
+    layered.f90 = f90;
+    layered.specularWeight = s.specularWeight;
+    layered.specularCompensation = compensation;
+    layered.n = n;
+    layered.sheenColor = s.sheenColor;
+    layered.sheenRoughness = s.sheenRoughness;
+    bool sheen = maxComponent(s.sheenColor) > 0.0;
+    layered.sheenAlbedoV = sheen ? brdfTable(NoV, s.sheenRoughness).b : 0.0;
+    layered.clearcoat = s.clearcoat;
+    layered.clearcoatRoughness = coatRoughness;
+    layered.clearcoatNormal = s.clearcoatNormal;
+    float coatNoV = max(dot(s.clearcoatNormal, v), kMinDot);
+    if (s.clearcoat > 0.0) {
+        vec2 ab = brdfTable(coatNoV, coatRoughness).rg;
+        layered.clearcoatAlbedoV = kClearcoatF0 * ab.x + ab.y;
+    } else {
+        layered.clearcoatAlbedoV = 0.0;
+    }
+    // What reaches the base (and, for the coat's share, the sheen) of light from the environment.
+    float coatPasses = clearcoatScaling(s.clearcoat, layered.clearcoatAlbedoV);
+    float basePasses = coatPasses * (sheen ? sheenScaling(s.sheenColor, layered.sheenAlbedoV) : 1.0);
+
+    vec3 directDiffuse = vec3(0.0), directSpecular = vec3(0.0), directSheen = vec3(0.0), directCoat = vec3(0.0);
     vec3 firstF = vec3(0.0);
     float firstD = 0.0, firstG = 0.0, firstShadow = 1.0;
     for (int i = 0; i < frame.modes.z; ++i) {
@@ -161,49 +135,73 @@ void main() {
         // a shadow (the depth test would agree), without them the thesis's shading is kept.
         bool selfShadowed = lights[i].cone.w >= 0.0 && dot(s.ng, l) <= 0.0;
         if (selfShadowed && i == 0) firstShadow = 0.0;
-        if (NoL <= 0.0) continue;
-        vec3 h = normalize(l + v);
-        float NoH = max(dot(n, h), 0.0), VoH = max(dot(v, h), 0.0);
-        vec3 F = F_SchlickSG(f0, VoH);
-        float D = D_GGX(NoH, alphaR);
-        float G = G_Smith(NoL, NoV, kPunctual(roughness));
-        if (i == 0) { firstF = F; firstD = D; firstG = G; }
+        if (NoL <= 0.0 && (s.clearcoat <= 0.0 || dot(s.clearcoatNormal, l) <= 0.0)) continue;
+        if (i == 0 && NoL > 0.0) {
+            vec3 h = normalize(l + v);
+            firstF = F_SchlickSG(f0, f90, max(dot(v, h), 0.0));
+            firstD = D_GGX(max(dot(n, h), 0.0), alphaR);
+            firstG = G_Smith(NoL, NoV, kPunctual(roughness));
+        }
         if (selfShadowed) continue;
         if (max(radiance.r, max(radiance.g, radiance.b)) <= 0.0) continue;  // outside a cone or range
         float visibility = shadowVisibility(lights[i], inWorldPos, s.ng, l, frame.shadow.x, frame.shadow.y);
         if (i == 0) firstShadow = visibility;
         if (visibility <= 0.0) continue;
         radiance *= visibility;
-        directDiffuse += diffuseBrdfCoupled(s.baseColor, f0, s.metallic, NoL, NoV) * radiance * NoL;
-        directSpecular += specularBrdf(F, D, G, NoL, NoV) * radiance * NoL;
+        float sheenAlbedoL = sheen ? brdfTable(max(NoL, kMinDot), s.sheenRoughness).b : 0.0;
+        LayerReflectance r = layeredReflectance(layered, l, v, sheenAlbedoL);
+        directDiffuse += r.diffuse * radiance;
+        directSpecular += r.specular * radiance;
+        directSheen += r.sheen * radiance;
+        directCoat += r.coat * radiance;
     }
-    directSpecular *= compensation;
 
-    vec3 iblDiffuse = vec3(0.0), iblSpecular = vec3(0.0);
+    vec3 iblDiffuse = vec3(0.0), iblSpecular = vec3(0.0), iblSheen = vec3(0.0), iblCoat = vec3(0.0);
     float specularVisibility = s.occlusion;  // the thesis: occlusion scales specular like diffuse
     if ((features & kFeatureSpecularOcclusion) != 0) specularVisibility = specularOcclusion(NoV, s.occlusion, alphaR);
     if ((features & kFeatureHorizonOcclusion) != 0) specularVisibility *= horizonOcclusion(reflect(-v, n), s.ng);
     if (frame.modes.x != kIblOff) {
-        if (frame.modes.x == kIblSplitSum)
-            iblSpecular = splitSumSpecular(prefilteredMap, brdfLut, n, v, f0, roughness, frame.shading.w, frame.env);
+        bool splitSum = frame.modes.x == kIblSplitSum;
+        if (splitSum)
+            iblSpecular = splitSumSpecular(prefilteredMap, brdfLut, n, v, f0, f90, roughness, frame.shading.w, frame.env);
         else {
             float lobeAlbedo;
-            iblSpecular = importanceSampledSpecular(environmentMap, n, v, f0, roughness, uint(frame.shading.y),
+            iblSpecular = importanceSampledSpecular(environmentMap, n, v, f0, f90, roughness, uint(frame.shading.y),
                                                     frame.shading.z, frame.env.w, frame.env, lobeAlbedo);
             if (multipleScattering) iblCompensation = energyCompensation(f0, lobeAlbedo);
         }
-        iblSpecular *= iblCompensation;
+        iblSpecular *= iblCompensation * basePasses;
+        // SH coefficients are in the environment's frame: rotate n the way the specular lookups do.
+        vec3 irradiance = shIrradiance(frame.sh, environmentDirection(n, frame.env)) * frame.env.x;
         if (frame.modes.w != 0) {
-            vec3 kD = (vec3(1.0) - F_SchlickSG(f0, NoV)) * (1.0 - s.metallic);
-            // SH coefficients are in the environment's frame: rotate n the way the specular lookups do.
-            iblDiffuse = kD * s.baseColor * shIrradiance(frame.sh, environmentDirection(n, frame.env)) * frame.env.x;
+            vec3 kD = (vec3(1.0) - F_SchlickSG(f0, f90, NoV)) * (1.0 - s.metallic);
+            iblDiffuse = kD * s.baseColor * irradiance * basePasses;
+        }
+        // The sheen lobe is broad: lit by the irradiance (exact in a uniform environment).
+        if (sheen) iblSheen = s.sheenColor * layered.sheenAlbedoV * irradiance * coatPasses * s.occlusion;
+        if (s.clearcoat > 0.0) {
+            vec3 coatF0 = vec3(kClearcoatF0), coatF90 = vec3(1.0);
+            float unusedAlbedo;
+            iblCoat = splitSum
+                          ? splitSumSpecular(prefilteredMap, brdfLut, s.clearcoatNormal, v, coatF0, coatF90,
+                                             coatRoughness, frame.shading.w, frame.env)
+                          : importanceSampledSpecular(environmentMap, s.clearcoatNormal, v, coatF0, coatF90, coatRoughness,
+                                                      uint(frame.shading.y), frame.shading.z, frame.env.w, frame.env,
+                                                      unusedAlbedo);
+            iblCoat *= s.clearcoat * specularVisibility;
         }
         iblDiffuse *= s.occlusion;
         iblSpecular *= specularVisibility;
     }
-    vec3 ambient = frame.shading.x * s.baseColor * s.occlusion;
-    vec3 direct = directDiffuse + directSpecular;
-    vec3 ibl = iblDiffuse + iblSpecular;
+    vec3 ambient = frame.shading.x * s.baseColor * s.occlusion * basePasses;
+    vec3 emissive = s.emissive;
+    if (s.unlit) {  // KHR_materials_unlit: the base colour is the result; nothing else applies
+        directDiffuse = directSpecular = directSheen = directCoat = vec3(0.0);
+        iblDiffuse = iblSpecular = iblSheen = iblCoat = ambient = emissive = vec3(0.0);
+    }
+    vec3 allSpecular = directSpecular + directSheen + directCoat + iblSpecular + iblSheen + iblCoat;
+    vec3 direct = directDiffuse + directSpecular + directSheen + directCoat;
+    vec3 ibl = iblDiffuse + iblSpecular + iblSheen + iblCoat;
 
     vec3 color;
     switch (frame.modes.y) {
@@ -218,21 +216,23 @@ void main() {
         case kViewSpecularOcclusion: color = vec3(specularVisibility); break;
         case kViewEnergyCompensation: color = iblCompensation - 1.0; break;
         case kViewOcclusion: color = vec3(s.occlusion); break;
-        case kViewEmissive: color = s.emissive; break;
+        case kViewEmissive: color = emissive; break;
         case kViewFresnel: color = firstF; break;
         case kViewDistribution: color = vec3(firstD); break;
         case kViewGeometry: color = vec3(firstG); break;
         case kViewDiffuse: color = directDiffuse + iblDiffuse; break;
-        case kViewSpecular: color = directSpecular + iblSpecular; break;
+        case kViewSpecular: color = allSpecular; break;
         case kViewDirect: color = direct; break;
         case kViewIbl: color = ibl; break;
         case kViewAmbient: color = ambient; break;
+        case kViewClearcoat: color = directCoat + iblCoat; break;
+        case kViewSheen: color = directSheen + iblSheen; break;
         case kViewDepth: {
             float dist = length(frame.cameraPos.xyz - inWorldPos);
             color = vec3(clamp((dist - frame.depthRange.x) / (frame.depthRange.y - frame.depthRange.x), 0.0, 1.0));
             break;
         }
-        default: color = direct + ibl + ambient + s.emissive; break;
+        default: color = s.unlit ? s.baseColor : direct + ibl + ambient + emissive; break;
     }
     // Premultiplied alpha, so blending is "over" and the EXR stores associated alpha.
     outColor = vec4(color * alpha, alpha);

@@ -18,7 +18,7 @@ PBR_CONST int kBindingShadowMap = 5;     // depth array, one layer per shadow vi
 PBR_CONST int kBindingShadowViews = 6;   // storage buffer of ShadowView, one per layer
 PBR_CONST int kBindingMaterialUniforms = 0;
 PBR_CONST int kBindingMaterialTextures = 1;  // array of kTextureSlotCount
-PBR_CONST int kTextureSlotCount = 5;
+PBR_CONST int kTextureSlotCount = 12;
 // IBL pre-computation (compute): source cube and target storage image.
 PBR_CONST int kBindingPrefilterSource = 0;
 PBR_CONST int kBindingPrefilterTarget = 1;
@@ -71,21 +71,33 @@ PBR_CONST int kAlphaOpaque = 0;
 PBR_CONST int kAlphaMask = 1;
 PBR_CONST int kAlphaBlend = 2;
 
-// Texture slots, in binding order 1..5 of the material set.
+// Texture slots, in binding order of the material set (src/render/material_uniforms.cpp).
 PBR_CONST int kTexBaseColor = 0;
 PBR_CONST int kTexMetallicRoughness = 1;
 PBR_CONST int kTexNormal = 2;
 PBR_CONST int kTexOcclusion = 3;
 PBR_CONST int kTexEmissive = 4;
+PBR_CONST int kTexClearcoat = 5;           // .r × clearcoat factor
+PBR_CONST int kTexClearcoatRoughness = 6;  // .g × clearcoat roughness
+PBR_CONST int kTexClearcoatNormal = 7;
+PBR_CONST int kTexSheenColor = 8;          // .rgb (sRGB) × sheen colour
+PBR_CONST int kTexSheenRoughness = 9;      // .a × sheen roughness
+PBR_CONST int kTexSpecular = 10;           // .a × specular factor
+PBR_CONST int kTexSpecularColor = 11;      // .rgb (sRGB) × specular colour
 
 struct MaterialUniforms {
     vec4 baseColorFactor;
     vec4 emissive;        // rgb factor × strength
     vec4 params;          // x metallic, y roughness, z normal scale, w occlusion strength
-    vec4 alpha;           // x cutoff, y mode (kAlpha*), z double-sided, w unused
+    vec4 alpha;           // x cutoff, y mode (kAlpha*), z double-sided, w clearcoat normal scale
     ivec4 texCoordA;      // UV set of base colour, metallic-roughness, normal, occlusion
     ivec4 texCoordB;      // x UV set of emissive, y bit mask of present textures, z has tangents
-    vec4 uvTransform[10]; // per slot two rows of the 3x3 KHR_texture_transform matrix
+    vec4 specular;        // KHR_materials_specular: rgb colour factor, w factor
+    vec4 layers;          // x IOR, y unlit (1), z clearcoat factor, w clearcoat roughness
+    vec4 sheen;           // rgb sheen colour factor, w sheen roughness
+    ivec4 texCoordC;      // UV set of clearcoat, clearcoat roughness, clearcoat normal, sheen colour
+    ivec4 texCoordD;      // UV set of sheen roughness, specular, specular colour; w unused
+    vec4 uvTransform[2 * kTextureSlotCount]; // per slot two rows of the 3x3 KHR_texture_transform matrix
 };
 
 PBR_END

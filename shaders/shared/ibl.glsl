@@ -7,12 +7,13 @@
 #include "shared/brdf.h"
 #include "shared/environment.glsl"
 #include "shared/ggx_sampling.h"
+#include "shared/material_layers.h"
 #include "shared/sh9.h"
 
 // `lobeAlbedo` returns the same samples' estimate of Ess = A + B (the lobe with F = 1), which the
 // multiple-scattering compensation divides by: a white metal in a white furnace then reflects
 // exactly 1 instead of 1 ± this sample set's noise amplified by 1/Ess.
-vec3 importanceSampledSpecular(samplerCube cube, vec3 n, vec3 v, vec3 f0, float roughness,
+vec3 importanceSampledSpecular(samplerCube cube, vec3 n, vec3 v, vec3 f0, vec3 f90, float roughness,
                                uint sampleCount, float faceSize, float mipCount, vec4 env, out float lobeAlbedo) {
     float alpha = max(roughness * roughness, 1e-4);
     float NoV = max(dot(n, v), kMinDot);
@@ -26,7 +27,7 @@ vec3 importanceSampledSpecular(samplerCube cube, vec3 n, vec3 v, vec3 f0, float 
         // f·(n·l)/pdf with pdf = D(n·h)/(4 v·h): the D terms cancel.
         float G = G_Smith(s.NoL, NoV, kIbl(alpha));
         float Gvis = G * s.VoH / (s.NoH * NoV);
-        sum += radiance * F_SchlickSG(f0, s.VoH) * Gvis;
+        sum += radiance * F_SchlickSG(f0, f90, s.VoH) * Gvis;
         gvisSum += Gvis;
     }
     lobeAlbedo = gvisSum / float(sampleCount);
@@ -34,15 +35,15 @@ vec3 importanceSampledSpecular(samplerCube cube, vec3 n, vec3 v, vec3 f0, float 
 }
 
 // Split-sum specular (Karis 2013): the prefiltered radiance for this roughness times the BRDF's
-// directional albedo F0·A + B. Mip m of `levels` holds roughness m / (levels − 1) (see
+// directional albedo F0·A + f90·B. Mip m of `levels` holds roughness m / (levels − 1) (see
 // src/render/ibl_precompute.h), so the lookup inverts exactly that mapping.
-vec3 splitSumSpecular(samplerCube prefiltered, sampler2D lut, vec3 n, vec3 v, vec3 f0, float roughness,
+vec3 splitSumSpecular(samplerCube prefiltered, sampler2D lut, vec3 n, vec3 v, vec3 f0, vec3 f90, float roughness,
                       float levels, vec4 env) {
     float NoV = max(dot(n, v), kMinDot);
     vec3 r = 2.0 * dot(n, v) * n - v;
     vec3 radiance = sampleEnvironment(prefiltered, r, roughness * (levels - 1.0), env);
     vec2 ab = texture(lut, vec2(NoV, roughness)).rg;
-    return radiance * (f0 * ab.x + ab.y);
+    return radiance * (f0 * ab.x + f90 * ab.y);
 }
 
 // Irradiance from pre-convolved SH9 coefficients (sh[i] = shCosineBand(i)·L_i): E(n)/π, the

@@ -29,6 +29,8 @@ PBR_CONST int kViewSpecularOcclusion = 18;  // specular occlusion × horizon occ
 PBR_CONST int kViewEnergyCompensation = 19;  // multiple-scattering factor − 1, per channel
 PBR_CONST int kViewAaRoughness = 20;         // roughness after specular anti-aliasing
 PBR_CONST int kViewShadow = 21;              // shadow-map visibility of the first light
+PBR_CONST int kViewClearcoat = 22;           // KHR_materials_clearcoat: the coat's reflection
+PBR_CONST int kViewSheen = 23;               // KHR_materials_sheen: the sheen's reflection
 
 // Shading features (FrameUniforms.features.x bits): each term beyond the thesis's pipeline can be
 // switched off, so the thesis stays reproducible exactly (docs/shading.md).

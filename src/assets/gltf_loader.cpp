@@ -24,9 +24,10 @@ namespace pbr {
 namespace {
 
 // Extensions whose data this loader reads; every other one is ignored (or rejected if required).
-constexpr std::array<std::string_view, 7> kSupportedExtensions = {
+constexpr std::array<std::string_view, 12> kSupportedExtensions = {
     "EXT_mesh_gpu_instancing", "EXT_meshopt_compression", "KHR_draco_mesh_compression", "KHR_lights_punctual",
-    "KHR_materials_emissive_strength", "KHR_mesh_quantization", "KHR_texture_transform"};
+    "KHR_materials_clearcoat", "KHR_materials_emissive_strength", "KHR_materials_ior", "KHR_materials_sheen",
+    "KHR_materials_specular", "KHR_materials_unlit", "KHR_mesh_quantization", "KHR_texture_transform"};
 
 bool supported(const std::string& ext) {
     return std::find(kSupportedExtensions.begin(), kSupportedExtensions.end(), ext) !=

@@ -1,8 +1,8 @@
 #include "assets/gltf_material.h"
 
-#include <map>
-
 #include "assets/gltf_image.h"
+#include "assets/gltf_material_extensions.h"
+#include "assets/gltf_texture_slots.h"
 
 namespace pbr::gltf {
 namespace {
@@ -42,65 +42,6 @@ Sampler toSampler(const Context& ctx, const tinygltf::Sampler& s, size_t index) 
     return out;
 }
 
-glm::vec2 vec2Or(const tinygltf::Value& object, const char* key, glm::vec2 fallback) {
-    if (!object.Has(key)) return fallback;
-    const tinygltf::Value& a = object.Get(key);
-    if (!a.IsArray() || a.ArrayLen() != 2 || !a.Get(0).IsNumber() || !a.Get(1).IsNumber())
-        return fallback;
-    return {float(a.Get(0).GetNumberAsDouble()), float(a.Get(1).GetNumberAsDouble())};
-}
-
-// Builds texture slots, remapping document images to the used-images list.
-struct SlotBuilder {
-    const Context& ctx;
-    std::map<int, int> imageSlot;  // doc image → Model::images index
-    std::vector<int> usedImages;   // doc image per Model::images entry
-
-    template <class Info>
-    TextureSlot build(const Info& info, const std::string& where) {
-        TextureSlot slot;
-        if (info.index < 0) return slot;  // slot not used
-        const tinygltf::Model& doc = ctx.doc;
-        if (!inRange(info.index, doc.textures.size()))
-            fail(ctx, where, "texture " + std::to_string(info.index) + " out of range (" +
-                                 std::to_string(doc.textures.size()) + " textures)");
-        const tinygltf::Texture& tex = doc.textures[size_t(info.index)];
-        const std::string texWhere = element("textures", size_t(info.index), tex.name);
-        if (tex.source < 0) {
-            ctx.warnings->push_back(ctx.file + ": " + texWhere +
-                                    " has no core image source (only an extension's); slot ignored");
-            return slot;
-        }
-        if (!inRange(tex.source, doc.images.size()))
-            fail(ctx, texWhere, "image " + std::to_string(tex.source) + " out of range");
-        if (tex.sampler != -1 && !inRange(tex.sampler, doc.samplers.size()))
-            fail(ctx, texWhere, "sampler " + std::to_string(tex.sampler) + " out of range");
-        auto [it, added] = imageSlot.emplace(tex.source, int(usedImages.size()));
-        if (added) usedImages.push_back(tex.source);
-        slot.image = it->second;
-        slot.sampler = tex.sampler;
-        slot.texCoord = info.texCoord;
-
-        auto ext = info.extensions.find("KHR_texture_transform");
-        if (ext != info.extensions.end() && ext->second.IsObject()) {
-            const tinygltf::Value& t = ext->second;
-            slot.transform.offset = vec2Or(t, "offset", glm::vec2(0.0f));
-            slot.transform.scale = vec2Or(t, "scale", glm::vec2(1.0f));
-            slot.transform.rotation = float(numberOr(t, "rotation", 0.0));
-            if (t.Has("texCoord") && t.Get("texCoord").IsNumber()) {
-                slot.transform.texCoord = t.Get("texCoord").GetNumberAsInt();
-                slot.texCoord = *slot.transform.texCoord;
-            }
-        }
-        if (slot.texCoord < 0 || slot.texCoord > 1) {
-            ctx.warnings->push_back(ctx.file + ": " + where + ": TEXCOORD_" + std::to_string(slot.texCoord) +
-                                    " not supported (only 0 and 1); using TEXCOORD_0");
-            slot.texCoord = 0;
-        }
-        return slot;
-    }
-};
-
 AlphaMode toAlphaMode(const Context& ctx, const std::string& where, const std::string& mode) {
     if (mode == "OPAQUE" || mode.empty()) return AlphaMode::Opaque;
     if (mode == "MASK") return AlphaMode::Mask;
@@ -108,7 +49,7 @@ AlphaMode toAlphaMode(const Context& ctx, const std::string& where, const std::s
     fail(ctx, where, "unknown alphaMode \"" + mode + "\"");
 }
 
-Material toMaterial(const Context& ctx, const tinygltf::Material& m, size_t index, SlotBuilder& slots) {
+Material toMaterial(const Context& ctx, const tinygltf::Material& m, size_t index, TextureSlotBuilder& slots) {
     const std::string where = element("materials", index, m.name);
     const auto& pbr = m.pbrMetallicRoughness;
     Material out;
@@ -121,9 +62,6 @@ Material toMaterial(const Context& ctx, const tinygltf::Material& m, size_t inde
     if (m.emissiveFactor.size() == 3)
         out.emissiveFactor = glm::vec3(float(m.emissiveFactor[0]), float(m.emissiveFactor[1]),
                                        float(m.emissiveFactor[2]));
-    auto strength = m.extensions.find("KHR_materials_emissive_strength");
-    if (strength != m.extensions.end())
-        out.emissiveStrength = float(numberOr(strength->second, "emissiveStrength", 1.0));
     out.normalScale = float(m.normalTexture.scale);
     out.occlusionStrength = float(m.occlusionTexture.strength);
     out.alphaMode = toAlphaMode(ctx, where, m.alphaMode);
@@ -134,6 +72,7 @@ Material toMaterial(const Context& ctx, const tinygltf::Material& m, size_t inde
     out.normal = slots.build(m.normalTexture, where + " normalTexture");
     out.occlusion = slots.build(m.occlusionTexture, where + " occlusionTexture");
     out.emissive = slots.build(m.emissiveTexture, where + " emissiveTexture");
+    readMaterialExtensions(ctx, m, where, slots, out);
     return out;
 }
 
@@ -143,11 +82,11 @@ void convertMaterials(const Context& ctx, Model& model) {
     const tinygltf::Model& doc = ctx.doc;
     model.samplers.reserve(doc.samplers.size());
     for (size_t i = 0; i < doc.samplers.size(); ++i) model.samplers.push_back(toSampler(ctx, doc.samplers[i], i));
-    SlotBuilder slots{ctx, {}, {}};
+    TextureSlotBuilder slots(ctx);
     model.materials.reserve(doc.materials.size());
     for (size_t i = 0; i < doc.materials.size(); ++i)
         model.materials.push_back(toMaterial(ctx, doc.materials[i], i, slots));
-    model.images = decodeImages(ctx, slots.usedImages);
+    model.images = decodeImages(ctx, slots.usedImages());
 }
 
 }  // namespace pbr::gltf

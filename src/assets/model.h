@@ -80,6 +80,26 @@ struct Material {
     float alphaCutoff = 0.5f;
     bool doubleSided = false;
     TextureSlot baseColor, metallicRoughness, normal, occlusion, emissive;
+
+    // KHR_materials_* layers (docs/gltf-support.md); each default leaves the core material as is.
+    bool unlit = false;  // KHR_materials_unlit: base colour is the output radiance
+    float ior = 1.5f;    // KHR_materials_ior: dielectric F0 = ((ior − 1)/(ior + 1))² (0.04 at 1.5)
+    struct Specular {    // KHR_materials_specular: strength (texture alpha) and F0 colour (texture rgb)
+        float factor = 1.0f;
+        glm::vec3 colorFactor{1.0f};
+        TextureSlot texture, colorTexture;
+    } specular;
+    struct Clearcoat {  // KHR_materials_clearcoat: a GGX coat of IOR 1.5 over everything else
+        float factor = 0.0f;
+        float roughnessFactor = 0.0f;
+        float normalScale = 1.0f;
+        TextureSlot texture, roughnessTexture, normalTexture;  // texture .r, roughness .g
+    } clearcoat;
+    struct Sheen {  // KHR_materials_sheen: Charlie sheen over the base, albedo-scaled
+        glm::vec3 colorFactor{0.0f};
+        float roughnessFactor = 0.0f;
+        TextureSlot colorTexture, roughnessTexture;  // colour .rgb, roughness .a
+    } sheen;
 };
 
 // A triangle list ready for upload; strips and fans are already expanded.

@@ -10,12 +10,11 @@
 #include "core/error.h"
 #include "core/parallel_for.h"
 #include "image/mip_chain.h"
+#include "render/material_uniforms.h"
 #include "shared/gpu_types.h"
 
 namespace pbr {
 namespace {
-
-static_assert(sizeof(shader::MaterialUniforms) == 16 * 16, "std140 layout of MaterialUniforms");
 
 template <class T>
 std::span<const std::byte> bytesOf(const std::vector<T>& v) {
@@ -99,41 +98,6 @@ gpu::Image createTexture(gpu::Context& ctx, const ImageData& data, TexelEncoding
               .extent = {uint32_t(data.width), uint32_t(data.height)},
               .mipLevels = uint32_t(rgba8MipOffsets(data.width, data.height).size() - 1),
               .usage = vk::ImageUsageFlagBits::eSampled | vk::ImageUsageFlagBits::eTransferDst});
-}
-
-// A material's texture slots in binding order (shaders/shared: kTextureSlots).
-std::array<const TextureSlot*, 5> textureSlots(const Material& m) {
-    return {&m.baseColor, &m.metallicRoughness, &m.normal, &m.occlusion, &m.emissive};
-}
-
-// How each of textureSlots' slots decodes its texels.
-constexpr std::array<TexelEncoding, 5> kSlotEncodings = {TexelEncoding::Srgb, TexelEncoding::Linear,
-                                                         TexelEncoding::UnitVector, TexelEncoding::Linear,
-                                                         TexelEncoding::Srgb};
-
-void writeTransform(shader::MaterialUniforms& u, int slot, const TextureSlot& tex) {
-    const glm::mat3 m = tex.transform.matrix();
-    u.uvTransform[slot * 2] = glm::vec4(m[0][0], m[1][0], m[2][0], 0.0f);
-    u.uvTransform[slot * 2 + 1] = glm::vec4(m[0][1], m[1][1], m[2][1], 0.0f);
-}
-
-shader::MaterialUniforms materialUniforms(const Material& m, bool hasTangents) {
-    shader::MaterialUniforms u{};
-    u.baseColorFactor = m.baseColorFactor;
-    u.emissive = glm::vec4(m.emissiveFactor * m.emissiveStrength, 0.0f);
-    u.params = {m.metallicFactor, m.roughnessFactor, m.normalScale, m.occlusionStrength};
-    const int mode = m.alphaMode == AlphaMode::Mask ? shader::kAlphaMask
-                     : m.alphaMode == AlphaMode::Blend ? shader::kAlphaBlend : shader::kAlphaOpaque;
-    u.alpha = {m.alphaCutoff, float(mode), m.doubleSided ? 1.0f : 0.0f, 0.0f};
-    const auto slots = textureSlots(m);
-    int mask = 0;
-    for (int i = 0; i < 5; ++i) {
-        if (slots[i]->present()) mask |= 1 << i;
-        writeTransform(u, i, *slots[i]);
-    }
-    u.texCoordA = {m.baseColor.texCoord, m.metallicRoughness.texCoord, m.normal.texCoord, m.occlusion.texCoord};
-    u.texCoordB = {m.emissive.texCoord, mask, hasTangents ? 1 : 0, 0};
-    return u;
 }
 
 glm::mat4 normalMatrixFor(const glm::mat4& model) {
@@ -239,12 +203,11 @@ GpuScene uploadScene(gpu::Context& ctx, const Pipelines& pipelines, const Defaul
     std::vector<PendingTexture> pending;
     std::set<std::tuple<const GpuModel*, int, TexelEncoding>> seen;
     for (const GpuScene::MaterialKey& key : gpuScene.materials) {
-        const auto slots = textureSlots(materialOf(scene.models[key.model].model, key.material));
-        for (size_t s = 0; s < slots.size(); ++s) {
+        for (const auto [slot, encoding] : materialTextures(materialOf(scene.models[key.model].model, key.material))) {
             const GpuModel* gm = gpuScene.models[key.model].get();
-            if (slots[s]->present() && !gm->textures.contains({slots[s]->image, kSlotEncodings[s]}) &&
-                seen.insert({gm, slots[s]->image, kSlotEncodings[s]}).second)
-                pending.push_back({key.model, slots[s]->image, kSlotEncodings[s]});
+            if (slot->present() && !gm->textures.contains({slot->image, encoding}) &&
+                seen.insert({gm, slot->image, encoding}).second)
+                pending.push_back({key.model, slot->image, encoding});
         }
     }
     auto imageOf = [&](const PendingTexture& t) -> const ImageData& {
@@ -310,10 +273,10 @@ GpuScene uploadScene(gpu::Context& ctx, const Pipelines& pipelines, const Defaul
     for (size_t i = 0; i < gpuScene.materials.size(); ++i) {
         const GpuScene::MaterialKey& key = gpuScene.materials[i];
         const Material& material = materialOf(scene.models[key.model].model, key.material);
-        const auto slots = textureSlots(material);
+        const auto textures = materialTextures(material);
         std::array<vk::DescriptorImageInfo, Bindings::kTextureSlots> images;
-        for (size_t s = 0; s < slots.size(); ++s) {
-            auto [view, sampler] = textureFor(key.model, *slots[s], kSlotEncodings[s]);
+        for (size_t s = 0; s < textures.size(); ++s) {
+            auto [view, sampler] = textureFor(key.model, *textures[s].slot, textures[s].encoding);
             images[s] = {.sampler = sampler, .imageView = view, .imageLayout = vk::ImageLayout::eShaderReadOnlyOptimal};
         }
         const vk::DescriptorBufferInfo bufferInfo{.buffer = *gpuScene.materialUniforms.buffer,

@@ -15,13 +15,10 @@
 
 #include "gpu/resources.h"
 #include "scene/loaded_scene.h"
+#include "render/material_uniforms.h"
 #include "render/pipelines.h"
 
 namespace pbr {
-
-// How a texture's 8-bit texels are decoded: colour (sRGB), data, or unit vectors (normal maps,
-// renormalised before their mips are built).
-enum class TexelEncoding { Srgb, Linear, UnitVector };
 
 struct Draw {
     vk::Buffer vertices;

@@ -135,7 +135,7 @@ gpu::Image IblPrecompute::prefilter(gpu::Context& ctx, const gpu::Image& radianc
 }
 
 gpu::Image IblPrecompute::brdfLut(gpu::Context& ctx) {
-    gpu::Image lut = gpu::createImage(ctx, {.format = vk::Format::eR32G32Sfloat,
+    gpu::Image lut = gpu::createImage(ctx, {.format = vk::Format::eR32G32B32A32Sfloat,
                                             .extent = {kBrdfLutSize, kBrdfLutSize},
                                             .usage = vk::ImageUsageFlagBits::eSampled | vk::ImageUsageFlagBits::eStorage});
     const vk::raii::ImageView arrayView = ctx.device().createImageView(

@@ -32,7 +32,8 @@ public:
     // prefilterSizeFor(face)² with prefilterLevelsFor(face) mips, SHADER_READ_ONLY on return.
     gpu::Image prefilter(gpu::Context& ctx, const gpu::Image& radiance, vk::Sampler sampler, int samples);
 
-    // The (A, B) table for x = n·v, y = roughness; RG32F, SHADER_READ_ONLY.
+    // The table for x = n·v, y = roughness: split-sum (A, B) and the sheen albedo (shaders/brdf_lut.comp);
+    // RGBA32F, SHADER_READ_ONLY.
     gpu::Image brdfLut(gpu::Context& ctx);
 
 private:

@@ -104,8 +104,21 @@ struct Renderer::Impl {
 
 namespace {
 
-// The split-sum (A, B) table is read by split-sum IBL and by the multiple-scattering compensation.
-bool needsBrdfTable(const RenderSettings& r) { return r.ibl == IblMode::SplitSum || r.multipleScattering; }
+// True when a visible model has a material with a clearcoat or a sheen: their albedos are in the table.
+bool hasLayeredMaterial(const LoadedScene& loaded) {
+    for (const PlacedModel& placed : loaded.models)
+        if (placed.visible)
+            for (const Material& m : placed.model.materials)
+                if (m.clearcoat.factor > 0.0f || m.sheen.colorFactor != glm::vec3(0.0f)) return true;
+    return false;
+}
+
+// The BRDF table (split-sum A, B and the sheen albedo) is read by split-sum IBL, by the
+// multiple-scattering compensation and by the clearcoat and sheen layers.
+bool needsBrdfTable(const LoadedScene& loaded) {
+    const RenderSettings& r = loaded.scene.render;
+    return r.ibl == IblMode::SplitSum || r.multipleScattering || hasLayeredMaterial(loaded);
+}
 
 shader::FrameUniforms frameUniforms(const LoadedScene& loaded, const CameraMatrices& cam,
                                     const GpuEnvironment& env, int lightCount) {
@@ -124,7 +137,7 @@ shader::FrameUniforms frameUniforms(const LoadedScene& loaded, const CameraMatri
                       (r.specularAntiAliasing ? shader::kFeatureSpecularAntiAliasing : 0) |
                       (r.specularOcclusion ? shader::kFeatureSpecularOcclusion : 0) |
                       (r.horizonOcclusion ? shader::kFeatureHorizonOcclusion : 0),
-                  needsBrdfTable(r) ? 1 : 0, 0, 0};
+                  needsBrdfTable(loaded) ? 1 : 0, 0, 0};
     u.background = r.backgroundColor;
     u.depthRange = {cam.nearPlane, cam.farPlane, 0.0f, 0.0f};
     u.shadow = {r.shadowSoftness, float(r.shadowMapSize), 0.0f, 0.0f};
@@ -200,7 +213,7 @@ void Renderer::Impl::prepareEnvironment(const LoadedScene& loaded, RenderStats& 
     } else {
         stats.iblCache = "reused";
     }
-    if (needsBrdfTable(r)) lut();  // built once per process
+    if (needsBrdfTable(loaded)) lut();  // built once per process
 }
 
 const GpuScene& Renderer::Impl::prepareScene(const LoadedScene& loaded, const Pipelines& pipes, RenderStats& stats) {
@@ -323,7 +336,7 @@ void Renderer::Impl::renderView(const LoadedScene& loaded, const Pipelines& pipe
                                 const shader::FrameUniforms& uniforms, DebugView view, std::span<const Draw> draws,
                                 int slot, RenderStats& stats) {
     const RenderSettings& r = loaded.scene.render;
-    const gpu::Image& lutImage = needsBrdfTable(r) ? lut() : defaults.white;
+    const gpu::Image& lutImage = needsBrdfTable(loaded) ? lut() : defaults.white;
     const vk::DescriptorSet set = frameSet(pipes, lutImage);
     const gpu::Buffer& target = readbackFor(slot, targets->extent);
     StageTimer renderTimer(stats, "render");

@@ -40,6 +40,10 @@ struct MaterialOverride {
     std::optional<float> emissiveStrength, normalScale, occlusionStrength, alphaCutoff;
     std::optional<AlphaMode> alphaMode;
     std::optional<bool> doubleSided;
+    // KHR_materials_* layers (docs/scene-format.md, Material overrides).
+    std::optional<bool> unlit;
+    std::optional<float> ior, specularFactor, clearcoatFactor, clearcoatRoughnessFactor, sheenRoughnessFactor;
+    std::optional<glm::vec3> specularColorFactor, sheenColorFactor;
     // Texture replacements: resolved absolute paths of image files.
     std::optional<std::filesystem::path> baseColorTexture, metallicRoughnessTexture,
         normalTexture, occlusionTexture, emissiveTexture;
@@ -153,6 +157,8 @@ enum class DebugView {
     EnergyCompensation = shader::kViewEnergyCompensation,
     AaRoughness = shader::kViewAaRoughness,
     Shadow = shader::kViewShadow,
+    Clearcoat = shader::kViewClearcoat,
+    Sheen = shader::kViewSheen,
 };
 
 // render.quality: a bundle of defaults (docs/shading.md, Quality presets); keys given beside it win.

@@ -47,6 +47,14 @@ json materialFields(const MaterialOverride& m) {
     if (m.alphaMode) j["alphaMode"] = enumName(alphaModeNames(), *m.alphaMode);
     if (m.alphaCutoff) j["alphaCutoff"] = num(*m.alphaCutoff);
     if (m.doubleSided) j["doubleSided"] = *m.doubleSided;
+    if (m.unlit) j["unlit"] = *m.unlit;
+    if (m.ior) j["ior"] = num(*m.ior);
+    if (m.specularFactor) j["specular"] = num(*m.specularFactor);
+    if (m.specularColorFactor) j["specularColor"] = vec(*m.specularColorFactor);
+    if (m.clearcoatFactor) j["clearcoat"] = num(*m.clearcoatFactor);
+    if (m.clearcoatRoughnessFactor) j["clearcoatRoughness"] = num(*m.clearcoatRoughnessFactor);
+    if (m.sheenColorFactor) j["sheenColor"] = vec(*m.sheenColorFactor);
+    if (m.sheenRoughnessFactor) j["sheenRoughness"] = num(*m.sheenRoughnessFactor);
     for (const auto& [key, slot] : MaterialOverride::textureOverrides(m))
         if (*slot) j[key] = slot->value().string();
     return j;

@@ -52,7 +52,9 @@ const EnumTable<DebugView>& debugViewNames() {
         {DebugView::SpecularOcclusion, "specular-occlusion"},
         {DebugView::EnergyCompensation, "energy-compensation"},
         {DebugView::AaRoughness, "aa-roughness"},
-        {DebugView::Shadow, "shadow"}};
+        {DebugView::Shadow, "shadow"},
+        {DebugView::Clearcoat, "clearcoat"},
+        {DebugView::Sheen, "sheen"}};
     return t;
 }
 

@@ -59,6 +59,14 @@ void applyFactors(Material& m, const MaterialOverride& o) {
     if (o.alphaMode) m.alphaMode = *o.alphaMode;
     if (o.alphaCutoff) m.alphaCutoff = *o.alphaCutoff;
     if (o.doubleSided) m.doubleSided = *o.doubleSided;
+    if (o.unlit) m.unlit = *o.unlit;
+    if (o.ior) m.ior = *o.ior;
+    if (o.specularFactor) m.specular.factor = *o.specularFactor;
+    if (o.specularColorFactor) m.specular.colorFactor = *o.specularColorFactor;
+    if (o.clearcoatFactor) m.clearcoat.factor = *o.clearcoatFactor;
+    if (o.clearcoatRoughnessFactor) m.clearcoat.roughnessFactor = *o.clearcoatRoughnessFactor;
+    if (o.sheenColorFactor) m.sheen.colorFactor = *o.sheenColorFactor;
+    if (o.sheenRoughnessFactor) m.sheen.roughnessFactor = *o.sheenRoughnessFactor;
 }
 
 // The materials an override addresses: one by name or index, or all of them for the name "*".

@@ -14,12 +14,16 @@ namespace {
 
 const std::vector<std::string> kModelKeys = {"path", "builtin", "transform", "visible", "materials", "scene"};
 const std::vector<std::string> kTransformKeys = {"translation", "rotation", "scale", "matrix"};
+constexpr Range kIor{1.0, 1e30};  // KHR_materials_ior also allows 0 (a mirror); scenes ask for ≥ 1
+
 const std::vector<std::string> kMaterialKeys = {
     "name",           "index",           "baseColor",         "metallic",
     "roughness",      "emissive",        "emissiveStrength",  "normalScale",
     "occlusionStrength", "alphaMode",    "alphaCutoff",       "doubleSided",
     "baseColorTexture", "metallicRoughnessTexture", "normalTexture", "occlusionTexture",
-    "emissiveTexture"};
+    "emissiveTexture", "unlit",          "ior",               "specular",
+    "specularColor",  "clearcoat",       "clearcoatRoughness", "sheenColor",
+    "sheenRoughness"};
 
 std::optional<glm::quat> parseRotation(Diagnostics& d, const json& v, const std::string& ptr) {
     if (v.is_array()) {
@@ -81,6 +85,14 @@ void parseMaterialFields(ParseContext& ctx, ObjectReader& r, MaterialOverride& m
     r.number("occlusionStrength", m.occlusionStrength, kUnit);
     r.number("alphaCutoff", m.alphaCutoff, kNonNegative);
     r.boolean("doubleSided", m.doubleSided);
+    r.boolean("unlit", m.unlit);
+    r.number("ior", m.ior, kIor);
+    r.number("specular", m.specularFactor, kUnit);
+    r.vec3("specularColor", m.specularColorFactor, kNonNegative);
+    r.number("clearcoat", m.clearcoatFactor, kUnit);
+    r.number("clearcoatRoughness", m.clearcoatRoughnessFactor, kUnit);
+    r.vec3("sheenColor", m.sheenColorFactor, kUnit);
+    r.number("sheenRoughness", m.sheenRoughnessFactor, kUnit);
     if (const json* v = r.get("alphaMode")) {
         // glTF spells these in capitals; accept either spelling.
         json lowered = v->is_string() ? json(lowerCase(v->get<std::string>())) : *v;

@@ -12,7 +12,7 @@
 
 namespace pbr::test {
 
-inline const std::set<std::string> kNotYetSupportedExtensions = {"KHR_materials_unlit"};
+inline const std::set<std::string> kNotYetSupportedExtensions = {};  // every required extension of the shared models loads
 
 // The first extension of a .gltf's extensionsRequired that is in kNotYetSupportedExtensions, read
 // with nlohmann::json rather than the loader under test; empty when there is none (and for GLBs).

@@ -126,4 +126,42 @@ inline double prefilterLinearScale(double roughness, int steps = 100000) {
     return num / den;
 }
 
+// KHR_materials_sheen as docs/shading.md ("Material layers") states it: the Charlie distribution
+// (2 + 1/α) sin^(1/α)θ_h / 2π with α = max(roughness, 0.07)², Neubelt's visibility
+// 1/(4(n·l + n·v − (n·l)(n·v))), and its directional albedo ∫ D·V (n·l) dω over l by the midpoint
+// rule in (θ_l, φ_l) (φ over [0, π]: symmetric about the plane of n and v).
+inline double sheenAlbedo(double NoV, double sheenRoughness, int thetaSteps = 256, int phiSteps = 128) {
+    const double r = std::max(sheenRoughness, 0.07), alpha = r * r;
+    NoV = std::max(NoV, 1e-4);
+    const glm::dvec3 v(std::sqrt(1.0 - NoV * NoV), 0.0, NoV);
+    const double dTheta = 0.5 * kPi / thetaSteps, dPhi = kPi / phiSteps;
+    double sum = 0.0;
+    for (int i = 0; i < thetaSteps; ++i) {
+        const double theta = (i + 0.5) * dTheta;
+        for (int j = 0; j < phiSteps; ++j) {
+            const double phi = (j + 0.5) * dPhi;
+            const glm::dvec3 l(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta));
+            const double NoH = glm::normalize(l + v).z, NoL = l.z;
+            const double D = (2.0 + 1.0 / alpha) * std::pow(std::max(1.0 - NoH * NoH, 0.0), 0.5 / alpha) / (2.0 * kPi);
+            const double V = 1.0 / (4.0 * (NoL + NoV - NoL * NoV));
+            sum += D * V * NoL * std::sin(theta);
+        }
+    }
+    return 2.0 * sum * dTheta * dPhi;
+}
+
+// A table of f(n·v) at n·v = i / (size − 1), read with linear interpolation.
+struct NoVTable {
+    std::vector<double> values;
+    template <class F>
+    NoVTable(F f, int size = 65) {
+        for (int i = 0; i < size; ++i) values.push_back(f(std::max(double(i) / (size - 1), 1e-3)));
+    }
+    double operator()(double NoV) const {
+        const double x = std::clamp(NoV, 0.0, 1.0) * double(values.size() - 1);
+        const size_t i = std::min(size_t(x), values.size() - 2);
+        return values[i] + (values[i + 1] - values[i]) * (x - double(i));
+    }
+};
+
 }  // namespace pbr::reference

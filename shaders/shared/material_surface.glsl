@@ -1,0 +1,116 @@
+// Reads a material at a fragment: factors × textures, the shading frames (normal map, and the
+// clearcoat's own normal map) and the KHR_materials_* layer parameters. GLSL only. The including
+// shader declares `material` (MaterialUniforms), `textures[]`, the vertex inputs and `brdfLut`.
+#ifndef PBR_MATERIAL_SURFACE_GLSL
+#define PBR_MATERIAL_SURFACE_GLSL
+
+#include "shared/gpu_types.h"
+#include "shared/material_layers.h"
+
+bool hasTexture(int slot) { return (material.texCoordB.y & (1 << slot)) != 0; }
+
+vec2 slotUv(int slot, int set) {
+    vec2 uv = set == 1 ? inUv1 : inUv0;
+    vec4 r0 = material.uvTransform[slot * 2], r1 = material.uvTransform[slot * 2 + 1];
+    return vec2(dot(r0.xyz, vec3(uv, 1.0)), dot(r1.xyz, vec3(uv, 1.0)));
+}
+
+vec4 sampleSlot(int slot, int set) { return texture(textures[slot], slotUv(slot, set)); }
+
+struct Surface {
+    vec3 baseColor;
+    float alpha;
+    float metallic;
+    float roughness;
+    float occlusion;
+    vec3 emissive;
+    vec3 n;        // shading normal (world)
+    vec3 ng;       // geometric (interpolated, face-oriented) normal
+    vec3 tangent;  // world tangent (for the debug view)
+    float normalLength;  // length of the mip-filtered normal-map texel (1 without a normal map)
+    bool unlit;
+    vec3 dielectricF0;     // KHR_materials_ior × KHR_materials_specular colour
+    float specularWeight;  // KHR_materials_specular
+    float clearcoat;
+    float clearcoatRoughness;
+    vec3 clearcoatNormal;  // the geometric normal unless a clearcoat normal map bends it
+    vec3 sheenColor;
+    float sheenRoughness;
+};
+
+// A tangent-space normal-map texel of `slot` in the frame (t, b, n), its xy scaled by `scale`.
+vec3 mappedNormal(int slot, int set, float scale, mat3 frame, out float texelLength) {
+    vec3 tn = sampleSlot(slot, set).xyz * 2.0 - 1.0;
+    texelLength = length(tn);
+    tn.xy *= scale;
+    return normalize(frame * tn);
+}
+
+void readLayers(inout Surface s) {
+    s.unlit = material.layers.y != 0.0;
+    s.specularWeight = material.specular.w;
+    if (hasTexture(kTexSpecular)) s.specularWeight *= sampleSlot(kTexSpecular, material.texCoordD.y).a;
+    vec3 specularColor = material.specular.rgb;
+    if (hasTexture(kTexSpecularColor)) specularColor *= sampleSlot(kTexSpecularColor, material.texCoordD.z).rgb;
+    s.dielectricF0 = dielectricF0(material.layers.x, specularColor);
+    s.clearcoat = material.layers.z;
+    if (hasTexture(kTexClearcoat)) s.clearcoat *= sampleSlot(kTexClearcoat, material.texCoordC.x).r;
+    s.clearcoatRoughness = material.layers.w;
+    if (hasTexture(kTexClearcoatRoughness)) s.clearcoatRoughness *= sampleSlot(kTexClearcoatRoughness, material.texCoordC.y).g;
+    s.clearcoatRoughness = clamp(s.clearcoatRoughness, 0.0, 1.0);
+    s.sheenColor = material.sheen.rgb;
+    if (hasTexture(kTexSheenColor)) s.sheenColor *= sampleSlot(kTexSheenColor, material.texCoordC.w).rgb;
+    s.sheenRoughness = material.sheen.w;
+    if (hasTexture(kTexSheenRoughness)) s.sheenRoughness *= sampleSlot(kTexSheenRoughness, material.texCoordD.x).a;
+    s.sheenRoughness = clamp(s.sheenRoughness, 0.0, 1.0);
+}
+
+Surface readSurface() {
+    Surface s;
+    vec4 base = material.baseColorFactor * inColor;
+    if (hasTexture(kTexBaseColor)) base *= sampleSlot(kTexBaseColor, material.texCoordA.x);
+    s.baseColor = base.rgb;
+    s.alpha = base.a;
+    s.metallic = material.params.x;
+    s.roughness = material.params.y;
+    if (hasTexture(kTexMetallicRoughness)) {
+        vec4 mr = sampleSlot(kTexMetallicRoughness, material.texCoordA.y);
+        s.roughness *= mr.g;
+        s.metallic *= mr.b;
+    }
+    s.metallic = clamp(s.metallic, 0.0, 1.0);
+    s.roughness = clamp(s.roughness, 0.0, 1.0);
+    s.occlusion = 1.0;
+    if (hasTexture(kTexOcclusion))
+        s.occlusion = 1.0 + material.params.w * (sampleSlot(kTexOcclusion, material.texCoordA.w).r - 1.0);
+    s.emissive = material.emissive.rgb;
+    if (hasTexture(kTexEmissive)) s.emissive *= sampleSlot(kTexEmissive, material.texCoordB.x).rgb;
+
+    vec3 n = normalize(inNormal);
+    vec3 t = inTangent.xyz;
+    s.tangent = length(t) > 0.0 ? normalize(t - n * dot(n, t)) : vec3(0.0);
+    vec3 b = cross(n, s.tangent) * (inTangent.w < 0.0 ? -1.0 : 1.0);
+    // A back face of a double-sided material is the same sheet seen from behind: its surface
+    // normals are the negated front ones, so the whole tangent frame flips (not only n).
+    if (!gl_FrontFacing) {
+        n = -n;
+        s.tangent = -s.tangent;
+        b = -b;
+    }
+    s.ng = n;
+    s.normalLength = 1.0;
+    s.n = n;
+    s.clearcoatNormal = n;
+    bool frame = material.texCoordB.z != 0 && length(t) > 0.0;
+    if (hasTexture(kTexNormal) && frame)
+        s.n = mappedNormal(kTexNormal, material.texCoordA.z, material.params.z, mat3(s.tangent, b, n), s.normalLength);
+    readLayers(s);
+    if (s.clearcoat > 0.0 && hasTexture(kTexClearcoatNormal) && frame) {
+        float unused;
+        s.clearcoatNormal = mappedNormal(kTexClearcoatNormal, material.texCoordC.z, material.alpha.w,
+                                         mat3(s.tangent, b, n), unused);
+    }
+    return s;
+}
+
+#endif

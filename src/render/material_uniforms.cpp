@@ -1,0 +1,59 @@
+#include "render/material_uniforms.h"
+
+namespace pbr {
+namespace {
+
+static_assert(sizeof(shader::MaterialUniforms) == (11 + 2 * shader::kTextureSlotCount) * 16,
+              "std140 layout of MaterialUniforms");
+
+void writeTransform(shader::MaterialUniforms& u, int slot, const TextureSlot& tex) {
+    const glm::mat3 m = tex.transform.matrix();
+    u.uvTransform[slot * 2] = glm::vec4(m[0][0], m[1][0], m[2][0], 0.0f);
+    u.uvTransform[slot * 2 + 1] = glm::vec4(m[0][1], m[1][1], m[2][1], 0.0f);
+}
+
+}  // namespace
+
+std::array<MaterialTexture, shader::kTextureSlotCount> materialTextures(const Material& m) {
+    using enum TexelEncoding;
+    return {{{&m.baseColor, Srgb},
+             {&m.metallicRoughness, Linear},
+             {&m.normal, UnitVector},
+             {&m.occlusion, Linear},
+             {&m.emissive, Srgb},
+             {&m.clearcoat.texture, Linear},
+             {&m.clearcoat.roughnessTexture, Linear},
+             {&m.clearcoat.normalTexture, UnitVector},
+             {&m.sheen.colorTexture, Srgb},
+             {&m.sheen.roughnessTexture, Linear},
+             {&m.specular.texture, Linear},
+             {&m.specular.colorTexture, Srgb}}};
+}
+
+shader::MaterialUniforms materialUniforms(const Material& m, bool hasTangents) {
+    shader::MaterialUniforms u{};
+    u.baseColorFactor = m.baseColorFactor;
+    u.emissive = glm::vec4(m.emissiveFactor * m.emissiveStrength, 0.0f);
+    u.params = {m.metallicFactor, m.roughnessFactor, m.normalScale, m.occlusionStrength};
+    const int mode = m.alphaMode == AlphaMode::Mask ? shader::kAlphaMask
+                     : m.alphaMode == AlphaMode::Blend ? shader::kAlphaBlend : shader::kAlphaOpaque;
+    u.alpha = {m.alphaCutoff, float(mode), m.doubleSided ? 1.0f : 0.0f, m.clearcoat.normalScale};
+    u.specular = glm::vec4(m.specular.colorFactor, m.specular.factor);
+    u.layers = {m.ior, m.unlit ? 1.0f : 0.0f, m.clearcoat.factor, m.clearcoat.roughnessFactor};
+    u.sheen = glm::vec4(m.sheen.colorFactor, m.sheen.roughnessFactor);
+    const auto textures = materialTextures(m);
+    int mask = 0;
+    std::array<int, shader::kTextureSlotCount> sets{};
+    for (int i = 0; i < shader::kTextureSlotCount; ++i) {
+        if (textures[size_t(i)].slot->present()) mask |= 1 << i;
+        sets[size_t(i)] = textures[size_t(i)].slot->texCoord;
+        writeTransform(u, i, *textures[size_t(i)].slot);
+    }
+    u.texCoordA = {sets[0], sets[1], sets[2], sets[3]};
+    u.texCoordB = {sets[4], mask, hasTangents ? 1 : 0, 0};
+    u.texCoordC = {sets[5], sets[6], sets[7], sets[8]};
+    u.texCoordD = {sets[9], sets[10], sets[11], 0};
+    return u;
+}
+
+}  // namespace pbr

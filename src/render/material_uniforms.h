@@ -1,0 +1,26 @@
+// How a pbr::Material reaches the forward shader: its texture slots in binding order (with how
+// each decodes its texels) and its packed MaterialUniforms (shaders/shared/gpu_types.h).
+#pragma once
+
+#include <array>
+
+#include "assets/model.h"
+#include "shared/gpu_types.h"
+
+namespace pbr {
+
+// How a texture's 8-bit texels are decoded: colour (sRGB), data, or unit vectors (normal maps,
+// renormalised before their mips are built).
+enum class TexelEncoding { Srgb, Linear, UnitVector };
+
+struct MaterialTexture {
+    const TextureSlot* slot;
+    TexelEncoding encoding;
+};
+
+// The material's texture slots in binding order: index = the shader's kTex* constant.
+std::array<MaterialTexture, shader::kTextureSlotCount> materialTextures(const Material& m);
+
+shader::MaterialUniforms materialUniforms(const Material& m, bool hasTangents);
+
+}  // namespace pbr

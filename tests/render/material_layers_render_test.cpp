@@ -1,0 +1,195 @@
+// The KHR_materials_* layers on the device, against closed forms and the CPU:
+// - white furnaces (uniform environment of radiance 1, split-sum, multiple scattering on): a white
+//   metal reflects exactly 1 there, and a full clearcoat and a white sheen over it must keep it at
+//   1, because each layer reflects its albedo E and hands on 1 − E (docs/shading.md, Material layers);
+// - a black base with specular 0 under a white sheen shows the sheen albedo alone: the device's
+//   table against the test oracle's integration (tests/reference/reference_brdf.h);
+// - an unlit material is its base colour whatever the light;
+// - the coat, sheen, IOR and specular colour lit by a point light, pixel by pixel against the CPU
+//   evaluation of shaders/shared/material_layers.h at the exact sphere hit.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "reference/reference_brdf.h"
+#include "render/renderer.h"
+#include "render_test_util.h"
+#include "shared/material_layers.h"
+
+namespace {
+
+using namespace pbr;
+using namespace pbr::test;
+
+// The unit sphere in a white furnace, split-sum IBL with multiple scattering (exact for white metal).
+Scene furnaceScene() {
+    Scene scene = darkSphereScene(65);
+    scene.environment.color = glm::vec3(1.0f);
+    scene.render.ibl = IblMode::SplitSum;
+    scene.render.multipleScattering = true;
+    scene.render.ambient.reset();
+    return scene;
+}
+
+struct PixelRange {
+    float lo = 1e9f, hi = -1e9f;
+    int count = 0;
+};
+
+// Min and max of channel 0 over covered pixels whose exact sphere hit has n·v ≥ minNoV.
+template <class F>
+PixelRange overSphere(const Scene& scene, const Image& image, float minNoV, F perPixel) {
+    RenderStats stats;
+    const LoadedScene loaded = loadScene(scene, stats);
+    const CameraMatrices cam = computeCamera(loaded, float(image.width) / float(image.height));
+    PixelRange range;
+    for (int y = 0; y < image.height; ++y)
+        for (int x = 0; x < image.width; ++x) {
+            const auto hit = sphereHit(cam, x, y, image.width, image.height);
+            if (!hit) continue;
+            const glm::vec3 n = glm::normalize(*hit), v = glm::normalize(cam.position - *hit);
+            if (glm::dot(n, v) < minNoV) continue;
+            const float value = perPixel(pixel(image, x, y), n, v);
+            range.lo = std::min(range.lo, value);
+            range.hi = std::max(range.hi, value);
+            ++range.count;
+        }
+    return range;
+}
+
+TEST(MaterialLayersFurnace, CoatAndSheenOverWhiteMetalReflectExactlyOne) {
+    for (const auto& [coat, sheen] : {std::pair{1.0f, 0.0f}, std::pair{0.0f, 1.0f}, std::pair{1.0f, 1.0f}}) {
+        Scene scene = furnaceScene();
+        MaterialOverride& m = material0(scene);
+        m.baseColorFactor = glm::vec4(1.0f);
+        m.metallicFactor = 1.0f;
+        m.roughnessFactor = 0.5f;
+        m.clearcoatFactor = coat;
+        m.clearcoatRoughnessFactor = 0.2f;
+        m.sheenColorFactor = glm::vec3(sheen);
+        m.sheenRoughnessFactor = 0.5f;
+        const Image image = render(scene);
+        const PixelRange r = overSphere(scene, image, 0.2f, [](glm::vec4 p, glm::vec3, glm::vec3) { return p.r; });
+        // Both terms read the same table entries, so the sum is 1 up to float rounding and the
+        // prefiltered cube's 16-bit texels of a uniform 1.
+        EXPECT_GT(r.count, 1000);
+        EXPECT_NEAR(r.lo, 1.0f, 2e-3f) << "clearcoat " << coat << " sheen " << sheen;
+        EXPECT_NEAR(r.hi, 1.0f, 2e-3f) << "clearcoat " << coat << " sheen " << sheen;
+    }
+}
+
+TEST(MaterialLayersFurnace, SheenAloneShowsTheDeviceTableOfItsAlbedo) {
+    Scene scene = furnaceScene();
+    MaterialOverride& m = material0(scene);
+    m.baseColorFactor = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
+    m.metallicFactor = 0.0f;
+    m.specularFactor = 0.0f;  // the base reflects nothing: what is left is sheen·E_sheen(n·v)·1
+    m.sheenColorFactor = glm::vec3(1.0f);
+    m.sheenRoughnessFactor = 0.6f;
+    const Image image = render(scene);
+    const reference::NoVTable albedo([](double NoV) { return reference::sheenAlbedo(NoV, 0.6); });
+    float peak = 0.0f;
+    const PixelRange error = overSphere(scene, image, 0.2f, [&](glm::vec4 p, glm::vec3 n, glm::vec3 v) {
+        peak = std::max(peak, p.r);
+        return p.r - float(albedo(glm::dot(n, v)));
+    });
+    // The table is 128 texels in n·v and roughness with a 64 × 16 grid per texel; the sphere's
+    // interpolated normals differ from the exact ones by ~1e-3.
+    EXPECT_GT(peak, 0.1f);
+    EXPECT_GT(error.lo, -0.01f);
+    EXPECT_LT(error.hi, 0.01f);
+}
+
+TEST(MaterialLayersUnlit, EveryPixelIsTheBaseColourWhateverTheLight) {
+    Scene scene = darkSphereScene(65);
+    scene.environment.kind = EnvironmentKind::Studio;
+    scene.render.ibl = IblMode::SplitSum;
+    scene.render.ambient = 0.3f;
+    scene.lights.push_back(pointLight({2.0f, 3.0f, 4.0f}, 5.0f));
+    MaterialOverride& m = material0(scene);
+    m.baseColorFactor = glm::vec4(0.2f, 0.5f, 0.8f, 1.0f);
+    m.emissiveFactor = glm::vec3(1.0f);
+    m.unlit = true;
+    const Image image = render(scene);
+    int covered = 0;
+    for (int y = 0; y < image.height; ++y)
+        for (int x = 0; x < image.width; ++x) {
+            const glm::vec4 p = pixel(image, x, y);
+            if (p.a == 0.0f) continue;
+            ++covered;
+            ASSERT_FLOAT_EQ(p.r, 0.2f) << x << "," << y;
+            ASSERT_FLOAT_EQ(p.g, 0.5f) << x << "," << y;
+            ASSERT_FLOAT_EQ(p.b, 0.8f) << x << "," << y;
+        }
+    EXPECT_GT(covered, 1000);
+}
+
+// A point light on a sphere of every layer at once; expected values from material_layers.h on the
+// CPU, with the layer albedos from the test oracle (coat: 0.04·A + B; sheen: its integration).
+TEST(MaterialLayersGpuVsCpu, CoatSheenIorAndSpecularColourMatchTheCpuLayers) {
+    Scene scene = darkSphereScene(81);
+    LightDesc light = pointLight({2.0f, 3.0f, 4.0f}, 2.0f, 5.0f);
+    scene.lights.push_back(light);
+    MaterialOverride& m = material0(scene);
+    const glm::vec3 base(0.9f, 0.5f, 0.2f), sheenColor(0.3f, 0.5f, 0.8f), specularColor(1.0f, 0.6f, 0.3f);
+    m.baseColorFactor = glm::vec4(base, 1.0f);
+    m.metallicFactor = 0.0f;
+    m.roughnessFactor = 0.6f;
+    m.ior = 1.8f;
+    m.specularFactor = 0.7f;
+    m.specularColorFactor = specularColor;
+    m.clearcoatFactor = 0.8f;
+    m.clearcoatRoughnessFactor = 0.3f;
+    m.sheenColorFactor = sheenColor;
+    m.sheenRoughnessFactor = 0.5f;
+    const Image image = render(scene);
+    const reference::NoVTable coatAlbedo([](double NoV) {
+        const reference::SpecularAlbedo ab = reference::specularAlbedo(NoV, 0.3, 128);
+        return 0.04 * ab.a + ab.b;
+    });
+    const reference::NoVTable sheenAlbedo([](double NoV) { return reference::sheenAlbedo(NoV, 0.5); });
+
+    float peak = 0.0f;
+    std::vector<std::pair<glm::vec4, glm::vec3>> checks;
+    overSphere(scene, image, 0.25f, [&](glm::vec4 p, glm::vec3 n, glm::vec3 v) {
+        using namespace pbr::shader;
+        const glm::vec3 hit = n;  // the unit sphere at the origin
+        const glm::vec3 toLight = light.position - hit;
+        const float r = glm::length(toLight);
+        const glm::vec3 l = toLight / r;
+        const float attenuation = (light.r0 / r) * (light.r0 / r) * light.intensity;
+        LayeredSurface s{};
+        s.baseColor = base;
+        s.metallic = 0.0f;
+        s.roughness = 0.6f;
+        s.specularWeight = 0.7f;
+        s.f0 = layeredF0(base, 0.0f, dielectricF0(1.8f, specularColor), 0.7f);
+        s.f90 = layeredF90(0.0f, 0.7f);
+        s.specularCompensation = glm::vec3(1.0f);
+        s.n = n;
+        s.sheenColor = sheenColor;
+        s.sheenRoughness = 0.5f;
+        s.sheenAlbedoV = float(sheenAlbedo(glm::dot(n, v)));
+        s.clearcoat = 0.8f;
+        s.clearcoatRoughness = 0.3f;
+        s.clearcoatNormal = n;
+        s.clearcoatAlbedoV = float(coatAlbedo(glm::dot(n, v)));
+        const LayerReflectance out = layeredReflectance(s, l, v, float(sheenAlbedo(std::max(glm::dot(n, l), 0.0f))));
+        const glm::vec3 expected = (out.diffuse + out.specular + out.sheen + out.coat) * attenuation;
+        checks.emplace_back(p, expected);
+        peak = std::max({peak, expected.r, expected.g, expected.b});
+        return 0.0f;
+    });
+    ASSERT_GT(checks.size(), 1500u);
+    EXPECT_GT(peak, 0.05f);
+    // As tests/render/gpu_vs_cpu_test.cpp (tessellation: 1.5% + 0.1% of the peak), plus the
+    // device table's bilinear albedos (1% of the layers' share).
+    int failures = 0;
+    for (const auto& [got, expected] : checks)
+        for (int c = 0; c < 3; ++c)
+            if (std::abs(got[c] - expected[c]) > 0.025f * expected[c] + 2e-3f * peak && ++failures <= 5)
+                ADD_FAILURE() << "channel " << c << ": " << got[c] << " vs CPU " << expected[c];
+    EXPECT_EQ(failures, 0);
+}
+
+}  // namespace
