@@ -17,6 +17,7 @@
 #include "assets/gltf_requirements.h"
 #include "assets/gltf_rewrite.h"
 #include "assets/gltf_scene.h"
+#include "assets/gltf_variants.h"
 #include "core/input_file.h"
 #include "core/json_text.h"
 
@@ -24,10 +25,11 @@ namespace pbr {
 namespace {
 
 // Extensions whose data this loader reads; every other one is ignored (or rejected if required).
-constexpr std::array<std::string_view, 12> kSupportedExtensions = {
+constexpr std::array<std::string_view, 13> kSupportedExtensions = {
     "EXT_mesh_gpu_instancing", "EXT_meshopt_compression", "KHR_draco_mesh_compression", "KHR_lights_punctual",
     "KHR_materials_clearcoat", "KHR_materials_emissive_strength", "KHR_materials_ior", "KHR_materials_sheen",
-    "KHR_materials_specular", "KHR_materials_unlit", "KHR_mesh_quantization", "KHR_texture_transform"};
+    "KHR_materials_specular", "KHR_materials_unlit", "KHR_materials_variants", "KHR_mesh_quantization",
+    "KHR_texture_transform"};
 
 bool supported(const std::string& ext) {
     return std::find(kSupportedExtensions.begin(), kSupportedExtensions.end(), ext) !=
@@ -178,8 +180,10 @@ Model loadGltf(const std::filesystem::path& path, const GltfLoadOptions& options
     gltf::decodeDracoPrimitives(doc, file);
     const gltf::Context ctx{doc, file, &model.warnings};
     gltf::convertMaterials(ctx, model);
+    model.variants = gltf::readVariantNames(ctx);
     model.meshes.reserve(doc.meshes.size());
-    for (size_t i = 0; i < doc.meshes.size(); ++i) model.meshes.push_back(gltf::convertMesh(ctx, i, model.materials));
+    for (size_t i = 0; i < doc.meshes.size(); ++i)
+        model.meshes.push_back(gltf::convertMesh(ctx, i, model.materials, model.variants.size()));
     gltf::flattenScene(ctx, gltf::pickScene(ctx, options), model);
     gltf::convertAnimations(ctx, model);
     return model;

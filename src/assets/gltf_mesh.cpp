@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "assets/gltf_accessor.h"
+#include "assets/gltf_variants.h"
 #include "assets/tangents.h"
 
 namespace pbr::gltf {
@@ -48,8 +49,24 @@ void computeBounds(Primitive& prim) {
     prim.boundsMax = hi;
 }
 
-std::optional<Primitive> convertPrimitive(const Context& ctx, const tinygltf::Primitive& src,
-                                          const std::string& where, const std::vector<Material>& materials) {
+// The normal map a material needs tangents for: its own, else its clearcoat's.
+const TextureSlot* tangentSpaceMap(const Material& m) {
+    if (m.normal.present()) return &m.normal;
+    return m.clearcoat.normalTexture.present() ? &m.clearcoat.normalTexture : nullptr;
+}
+
+// The first tangent-space map among the primitive's materials (its own and its variants').
+const TextureSlot* tangentSpaceMap(const Primitive& prim, const std::vector<Material>& materials) {
+    if (prim.material >= 0)
+        if (const TextureSlot* map = tangentSpaceMap(materials[size_t(prim.material)])) return map;
+    for (const std::optional<int>& m : prim.variantMaterials)
+        if (m)
+            if (const TextureSlot* map = tangentSpaceMap(materials[size_t(*m)])) return map;
+    return nullptr;
+}
+
+std::optional<Primitive> convertPrimitive(const Context& ctx, const tinygltf::Primitive& src, const std::string& where,
+                                          const std::vector<Material>& materials, size_t variantCount) {
     const int mode = src.mode == -1 ? TINYGLTF_MODE_TRIANGLES : src.mode;
     if (mode >= TINYGLTF_MODE_POINTS && mode <= TINYGLTF_MODE_LINE_STRIP) {
         ctx.warnings->push_back(ctx.file + ": " + where + ": mode " + modeName(mode) +
@@ -73,6 +90,7 @@ std::optional<Primitive> convertPrimitive(const Context& ctx, const tinygltf::Pr
 
     Primitive prim;
     prim.material = src.material;
+    prim.variantMaterials = readVariantMappings(ctx, src, where, variantCount, materials.size());
     const AccessorView pos = viewAccessor(ctx, attr("POSITION"), where, "POSITION", kVec3);
     const size_t vertexCount = pos.count;
     if (vertexCount > std::numeric_limits<uint32_t>::max())
@@ -139,8 +157,9 @@ std::optional<Primitive> convertPrimitive(const Context& ctx, const tinygltf::Pr
 
     if (!hasNormals) makeFlat(prim);
     prim.hasTangents = hasTangents;
-    if (!hasTangents && prim.material >= 0 && materials[size_t(prim.material)].normal.present()) {
-        const int uvSet = materials[size_t(prim.material)].normal.texCoord;
+    const TextureSlot* map = tangentSpaceMap(prim, materials);
+    if (!hasTangents && map) {
+        const int uvSet = map->texCoord;
         if (!hasUv[uvSet])
             ctx.warnings->push_back(ctx.file + ": " + where + ": normal map uses TEXCOORD_" +
                                     std::to_string(uvSet) + ", which is missing; tangents are arbitrary");
@@ -169,7 +188,7 @@ std::vector<uint32_t> expandToTriangleList(const std::vector<uint32_t>& in, int 
     return out;
 }
 
-Mesh convertMesh(const Context& ctx, size_t index, const std::vector<Material>& materials) {
+Mesh convertMesh(const Context& ctx, size_t index, const std::vector<Material>& materials, size_t variantCount) {
     const tinygltf::Mesh& src = ctx.doc.meshes[index];
     const std::string where = element("meshes", index, src.name);
     Mesh mesh;
@@ -178,7 +197,7 @@ Mesh convertMesh(const Context& ctx, size_t index, const std::vector<Material>& 
     for (size_t p = 0; p < src.primitives.size(); ++p) {
         morphs = morphs || !src.primitives[p].targets.empty();
         std::optional<Primitive> prim =
-            convertPrimitive(ctx, src.primitives[p], where + " " + element("primitives", p), materials);
+            convertPrimitive(ctx, src.primitives[p], where + " " + element("primitives", p), materials, variantCount);
         if (prim) mesh.primitives.push_back(std::move(*prim));
     }
     if (morphs) ctx.warnings->push_back(ctx.file + ": " + where + ": morph targets ignored (base shape drawn)");

@@ -9,10 +9,11 @@
 
 namespace pbr::gltf {
 
-// Converts doc.meshes[index]. `materials` are the converted materials (for normal-map checks).
+// Converts doc.meshes[index]. `materials` are the converted materials (for normal-map checks);
+// `variantCount` the file's KHR_materials_variants (each primitive's mappings are read).
 // Primitives that cannot be drawn as triangles (points, lines, no POSITION) are left out with a
 // line in ctx.warnings; anything malformed throws InputError.
-Mesh convertMesh(const Context& ctx, size_t index, const std::vector<Material>& materials);
+Mesh convertMesh(const Context& ctx, size_t index, const std::vector<Material>& materials, size_t variantCount = 0);
 
 // Expands a TRIANGLE_STRIP (mode 5) or TRIANGLE_FAN (mode 6) index sequence to a triangle list,
 // in the glTF spec's vertex order (which keeps every strip triangle's winding consistent).

@@ -107,6 +107,8 @@ struct Primitive {
     std::vector<Vertex> vertices;
     std::vector<uint32_t> indices;  // always a triangle list, every index < vertices.size()
     int material = -1;              // index into Model::materials; -1 = glTF default material
+    // KHR_materials_variants: the material of each of Model::variants (nullopt: `material`).
+    std::vector<std::optional<int>> variantMaterials;
     bool hasTangents = false;       // tangents supplied or generated (needed for normal maps)
     glm::vec3 boundsMin{0.0f}, boundsMax{0.0f};  // object space
 };
@@ -199,6 +201,7 @@ struct Model {
     std::vector<Camera> cameras;
     std::vector<Node> nodes;          // the file's node graph (empty for built-in models)
     std::vector<Animation> animations;
+    std::vector<std::string> variants;  // KHR_materials_variants names, in the file's order
     std::vector<std::string> warnings;  // e.g. used-but-unsupported extensions (one line)
 
     // World-space bounds over all instances; min > max when there is no geometry.

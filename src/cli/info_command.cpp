@@ -1,10 +1,13 @@
 // `pbrender info`: Vulkan devices, the one that would be used, library versions, and the paths
-// pbrender reads from (asset root, search path) and writes to (the IBL cache).
+// pbrender reads from (asset root, search path) and writes to (the IBL cache); with --model, what a
+// glTF file holds (cli/model_summary.h).
 #include <cstdio>
 #include <glm/detail/setup.hpp>
 #include <nlohmann/json.hpp>
 
+#include "assets/gltf_loader.h"
 #include "cli/command.h"
+#include "cli/model_summary.h"
 #include "core/byte_size.h"
 #include "core/error.h"
 #include "core/json_text.h"
@@ -24,7 +27,16 @@ Command registerInfoCommand(CLI::App& parent) {
     auto json = std::make_shared<bool>(false);
     sub->add_option("--device", *device, "Show which device this INDEX or NAME-SUBSTRING selects");
     sub->add_flag("--json", *json, "Print the same information as JSON on stdout");
-    return {sub, [device, json]() {
+    auto model = std::make_shared<std::string>();
+    sub->add_option("--model", *model,
+                    "Instead: what this glTF file holds as pbrender loads it (meshes, materials and their "
+                    "KHR_materials layers, KHR_materials_variants, animations); no device is opened");
+    return {sub, [device, json, model]() {
+        if (!model->empty()) {
+            const nlohmann::json summary = modelSummary(loadGltf(*model));
+            std::printf("%s", *json ? (dumpJson(summary, 2) + "\n").c_str() : modelSummaryText(summary).c_str());
+            return int(kExitOk);
+        }
         const std::vector<DeviceInfo> devices = listDevices();
         const uint32_t chosen = selectDevice(devices, *device);
         nlohmann::json doc;

@@ -7,6 +7,7 @@
 
 #include "assets/builtin_models.h"
 #include "assets/gltf_loader.h"
+#include "assets/material_variants.h"
 #include "core/error.h"
 #include "core/log.h"
 #include "scene/scene_json.h"
@@ -51,6 +52,9 @@ LoadedScene loadScene(const Scene& scene, RenderStats& stats, size_t memoryCeili
                                                                    .sceneName = desc.gltfSceneName})
                                             : makeBuiltinModel(desc.builtin);
         for (const std::string& warning : placed.model.warnings) log::warn(warning);
+        if (!desc.variant.empty())
+            selectMaterialVariant(placed.model, desc.variant,
+                                  sceneName(scene) + ":/models/" + std::to_string(loaded.models.size()) + "/variant");
         applyMaterialOverrides(placed.model, desc.materials, scene.sourceFile);
         placed.transform = desc.transform.toMatrix();
         // Checked model by model, so that a scene of a thousand models stops at the one that

@@ -71,6 +71,7 @@ struct ModelDesc {
     // Which of the glTF file's scenes: by index or by name (at most one); default its `scene`.
     std::optional<size_t> gltfSceneIndex;
     std::string gltfSceneName;
+    std::string variant;  // KHR_materials_variants name; empty = the file's default materials
 };
 
 // A light from the scene file. Point and spot use the thesis's attenuation (r0 / max(r, 1e-4))²;

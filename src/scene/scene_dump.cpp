@@ -87,6 +87,7 @@ json modelToJson(const ModelDesc& m) {
     if (!m.materials.empty()) j["materials"] = materialsToJson(m.materials);
     if (m.gltfSceneIndex) j["scene"] = *m.gltfSceneIndex;
     else if (!m.gltfSceneName.empty()) j["scene"] = m.gltfSceneName;
+    if (!m.variant.empty()) j["variant"] = m.variant;
     return j;
 }
 

@@ -12,7 +12,8 @@ namespace pbr {
 
 namespace {
 
-const std::vector<std::string> kModelKeys = {"path", "builtin", "transform", "visible", "materials", "scene"};
+const std::vector<std::string> kModelKeys = {"path",      "builtin", "transform", "visible",
+                                             "materials", "scene",   "variant"};
 const std::vector<std::string> kTransformKeys = {"translation", "rotation", "scale", "matrix"};
 constexpr Range kIor{1.0, 1e30};  // KHR_materials_ior also allows 0 (a mirror); scenes ask for ≥ 1
 
@@ -180,6 +181,14 @@ ModelDesc parseModel(ParseContext& ctx, const json& v, const std::string& ptr) {
         }
     }
     if (const json* scene = r.get("scene")) parseGltfScene(d, *scene, r.at("scene"), builtin != nullptr, m);
+    if (const json* variant = r.get("variant")) {
+        // Whether the file has it is checked when the file is loaded.
+        if (auto name = readString(d, *variant, r.at("variant"))) {
+            if (name->empty()) d.error(r.at("variant"), "expected a material variant name, got an empty string");
+            else if (builtin) d.error(r.at("variant"), "'variant' picks a glTF file's KHR_materials_variants; built-in models have none");
+            else m.variant = *name;
+        }
+    }
     if (const json* t = r.get("transform")) m.transform = parseTransform(ctx, *t, r.at("transform"));
     r.boolean("visible", m.visible);
     if (const json* mats = r.get("materials")) m.materials = parseMaterials(ctx, *mats, r.at("materials"));

@@ -1,6 +1,7 @@
 // `pbrender info` and device selection.
 #include <gtest/gtest.h>
 
+#include "cli/gltf_text.h"
 #include "cli/run_pbrender.h"
 
 namespace {
@@ -41,6 +42,33 @@ TEST(CliDevice, MissingDriverNamesThePackage) {
     EXPECT_EQ(r.exitCode, 1) << r.err;
     EXPECT_TRUE(contains(r.err, "no Vulkan driver")) << r.err;
     EXPECT_TRUE(contains(r.err, "mesa-vulkan-drivers")) << r.err;
+}
+
+}  // namespace
+
+namespace {
+
+// `info --model`: what a file holds, without a device; variants and material layers by name.
+TEST(CliInfoModel, ListsMaterialsLayersAndVariants) {
+    nlohmann::json doc = triangleGltf();
+    doc["materials"] = {{{"name", "paint"}, {"extensions", {{"KHR_materials_clearcoat", {{"clearcoatFactor", 1}}}}}},
+                        {{"name", "matte"}}};
+    doc["meshes"][0]["primitives"][0]["material"] = 0;
+    doc["meshes"][0]["primitives"][0]["extensions"] = {
+        {"KHR_materials_variants", {{"mappings", {{{"material", 1}, {"variants", {1}}}}}}}};
+    doc["extensions"] = {{"KHR_materials_variants", {{"variants", {{{"name", "Glossy"}}, {{"name", "Matte"}}}}}}};
+    doc["extensionsUsed"] = {"KHR_materials_clearcoat", "KHR_materials_variants"};
+    const auto file = writeText(freshTempDir("info-model") / "car.gltf", doc.dump());
+    const RunResult r = runPbrender("info --model " + file.string());
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_TRUE(contains(r.out, "0: 'paint' (clearcoat)")) << r.out;
+    EXPECT_TRUE(contains(r.out, "variants    Glossy, Matte")) << r.out;
+    const RunResult json = runPbrender("info --json --model " + file.string());
+    ASSERT_EQ(json.exitCode, 0) << json.err;
+    EXPECT_EQ(nlohmann::json::parse(json.out)["variants"], nlohmann::json({"Glossy", "Matte"}));
+    const RunResult missing = runPbrender("info --model " + (file.parent_path() / "none.gltf").string());
+    EXPECT_EQ(missing.exitCode, 2);
+    EXPECT_TRUE(contains(missing.err, "none.gltf: no such file")) << missing.err;
 }
 
 }  // namespace

@@ -102,7 +102,7 @@ TEST(MaterialLayersFurnace, SheenAloneShowsTheDeviceTableOfItsAlbedo) {
 
 TEST(MaterialLayersUnlit, EveryPixelIsTheBaseColourWhateverTheLight) {
     Scene scene = darkSphereScene(65);
-    scene.environment.kind = EnvironmentKind::Studio;
+    scene.environment.color = glm::vec3(0.7f);  // a lit material would add 0.7·albedo from IBL alone
     scene.render.ibl = IblMode::SplitSum;
     scene.render.ambient = 0.3f;
     scene.lights.push_back(pointLight({2.0f, 3.0f, 4.0f}, 5.0f));

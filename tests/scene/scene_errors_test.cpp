@@ -107,6 +107,11 @@ const std::vector<BadScene> kBadScenes = {
     {"scene_empty_name", model(R"("scene": "")"), {}, ":/models/0/scene", "got an empty string"},
     {"scene_fraction", model(R"("scene": 1.5)"), {}, ":/models/0/scene", "got 1.5"},
     {"scene_on_builtin", model(R"("scene": 0)"), {}, ":/models/0/scene", "built-in models have none"},
+    {"variant_empty", model(R"("variant": "")"), {}, ":/models/0/variant", "got an empty string"},
+    {"variant_on_builtin", model(R"("variant": "Yellow")"), {}, ":/models/0/variant", "built-in models have none"},
+    {"ior_below_one", material(R"("ior": 0.5)"), {}, ":/models/0/materials/Red/ior", "must be"},
+    {"clearcoat_high", material(R"("clearcoat": 2)"), {}, ":/models/0/materials/Red/clearcoat", "must be in [0, 1]"},
+    {"sheen_colour_short", material(R"("sheenColor": [1, 1])"), {}, ":/models/0/materials/Red/sheenColor", ""},
     // Material overrides.
     {"roughness_high",
      material(R"("roughness": 1.5)"),
