@@ -131,10 +131,12 @@ TEST(MaterialLayersGpuVsCpu, CoatSheenIorAndSpecularColourMatchTheCpuLayers) {
     LightDesc light = pointLight({2.0f, 3.0f, 4.0f}, 2.0f, 5.0f);
     scene.lights.push_back(light);
     MaterialOverride& m = material0(scene);
-    const glm::vec3 base(0.9f, 0.5f, 0.2f), sheenColor(0.3f, 0.5f, 0.8f), specularColor(1.0f, 0.6f, 0.3f);
+    // A dark base and a moderate roughness, so that the specular lobe (IOR, weight, colour) carries
+    // as much of each pixel as the diffuse, the coat and the sheen.
+    const glm::vec3 base(0.3f, 0.15f, 0.05f), sheenColor(0.3f, 0.5f, 0.8f), specularColor(1.0f, 0.6f, 0.3f);
     m.baseColorFactor = glm::vec4(base, 1.0f);
     m.metallicFactor = 0.0f;
-    m.roughnessFactor = 0.6f;
+    m.roughnessFactor = 0.35f;
     m.ior = 1.8f;
     m.specularFactor = 0.7f;
     m.specularColorFactor = specularColor;
@@ -161,7 +163,7 @@ TEST(MaterialLayersGpuVsCpu, CoatSheenIorAndSpecularColourMatchTheCpuLayers) {
         LayeredSurface s{};
         s.baseColor = base;
         s.metallic = 0.0f;
-        s.roughness = 0.6f;
+        s.roughness = 0.35f;
         s.specularWeight = 0.7f;
         s.f0 = layeredF0(base, 0.0f, dielectricF0(1.8f, specularColor), 0.7f);
         s.f90 = layeredF90(0.0f, 0.7f);
