@@ -63,6 +63,18 @@ vec3 incidentLight(GpuLight light, vec3 p, out vec3 l) {
     return light.colorR0.rgb * attenuation;
 }
 
+// The bent normal for an anisotropic lobe's environment light: n turned toward the plane that
+// holds the grain direction and v, the more the stronger and smoother the anisotropy.
+vec3 anisotropicBentNormal(vec3 n, vec3 v, vec3 t, vec3 b, float anisotropy, float roughness) {
+    vec3 grain = b;  // the lobe stretches along t, so reflections streak across it
+    vec3 across = cross(grain, v);
+    vec3 bent = cross(across, grain);
+    float bend = 1.0 - anisotropy * (1.0 - roughness);
+    bend *= bend;
+    bend *= bend;
+    return normalize(mix(bent, n, bend));
+}
+
 // A row of the BRDF table (shaders/brdf_lut.comp): split-sum (A, B) and the sheen albedo.
 vec4 brdfTable(float NoV, float roughness) { return texture(brdfLut, vec2(NoV, roughness)); }
 
@@ -113,6 +125,9 @@ void main() {
     layered.clearcoat = s.clearcoat;
     layered.clearcoatRoughness = coatRoughness;
     layered.clearcoatNormal = s.clearcoatNormal;
+    layered.anisotropy = s.anisotropy;
+    layered.anisotropicT = s.anisotropicT;
+    layered.anisotropicB = s.anisotropicB;
     float coatNoV = max(dot(s.clearcoatNormal, v), kMinDot);
     if (s.clearcoat > 0.0) {
         vec2 ab = brdfTable(coatNoV, coatRoughness).rg;
@@ -162,11 +177,14 @@ void main() {
     if ((features & kFeatureHorizonOcclusion) != 0) specularVisibility *= horizonOcclusion(reflect(-v, n), s.ng);
     if (frame.modes.x != kIblOff) {
         bool splitSum = frame.modes.x == kIblSplitSum;
+        // An anisotropic lobe is looked up around a normal bent toward the grain (as the Khronos
+        // Sample Viewer and Filament do): an isotropic lobe about it stands in for the stretched one.
+        vec3 lobeNormal = s.anisotropy > 0.0 ? anisotropicBentNormal(n, v, s.anisotropicT, s.anisotropicB, s.anisotropy, roughness) : n;
         if (splitSum)
-            iblSpecular = splitSumSpecular(prefilteredMap, brdfLut, n, v, f0, f90, roughness, frame.shading.w, frame.env);
+            iblSpecular = splitSumSpecular(prefilteredMap, brdfLut, lobeNormal, v, f0, f90, roughness, frame.shading.w, frame.env);
         else {
             float lobeAlbedo;
-            iblSpecular = importanceSampledSpecular(environmentMap, n, v, f0, f90, roughness, uint(frame.shading.y),
+            iblSpecular = importanceSampledSpecular(environmentMap, lobeNormal, v, f0, f90, roughness, uint(frame.shading.y),
                                                     frame.shading.z, frame.env.w, frame.env, lobeAlbedo);
             if (multipleScattering) iblCompensation = energyCompensation(f0, lobeAlbedo);
         }
@@ -227,6 +245,7 @@ void main() {
         case kViewAmbient: color = ambient; break;
         case kViewClearcoat: color = directCoat + iblCoat; break;
         case kViewSheen: color = directSheen + iblSheen; break;
+        case kViewAnisotropy: color = s.anisotropy > 0.0 ? s.anisotropicT * 0.5 + 0.5 : vec3(0.0); break;
         case kViewDepth: {
             float dist = length(frame.cameraPos.xyz - inWorldPos);
             color = vec3(clamp((dist - frame.depthRange.x) / (frame.depthRange.y - frame.depthRange.x), 0.0, 1.0));

@@ -18,7 +18,7 @@ PBR_CONST int kBindingShadowMap = 5;     // depth array, one layer per shadow vi
 PBR_CONST int kBindingShadowViews = 6;   // storage buffer of ShadowView, one per layer
 PBR_CONST int kBindingMaterialUniforms = 0;
 PBR_CONST int kBindingMaterialTextures = 1;  // array of kTextureSlotCount
-PBR_CONST int kTextureSlotCount = 12;
+PBR_CONST int kTextureSlotCount = 13;
 // IBL pre-computation (compute): source cube and target storage image.
 PBR_CONST int kBindingPrefilterSource = 0;
 PBR_CONST int kBindingPrefilterTarget = 1;
@@ -84,6 +84,7 @@ PBR_CONST int kTexSheenColor = 8;          // .rgb (sRGB) × sheen colour
 PBR_CONST int kTexSheenRoughness = 9;      // .a × sheen roughness
 PBR_CONST int kTexSpecular = 10;           // .a × specular factor
 PBR_CONST int kTexSpecularColor = 11;      // .rgb (sRGB) × specular colour
+PBR_CONST int kTexAnisotropy = 12;         // .rg direction (tangent space, [-1, 1]), .b × strength
 
 struct MaterialUniforms {
     vec4 baseColorFactor;
@@ -96,7 +97,8 @@ struct MaterialUniforms {
     vec4 layers;          // x IOR, y unlit (1), z clearcoat factor, w clearcoat roughness
     vec4 sheen;           // rgb sheen colour factor, w sheen roughness
     ivec4 texCoordC;      // UV set of clearcoat, clearcoat roughness, clearcoat normal, sheen colour
-    ivec4 texCoordD;      // UV set of sheen roughness, specular, specular colour; w unused
+    ivec4 texCoordD;      // UV set of sheen roughness, specular, specular colour, anisotropy
+    vec4 anisotropy;      // KHR_materials_anisotropy: x strength, y cos(rotation), z sin(rotation)
     vec4 uvTransform[2 * kTextureSlotCount]; // per slot two rows of the 3x3 KHR_texture_transform matrix
 };
 

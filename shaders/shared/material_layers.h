@@ -4,6 +4,7 @@
 //   KHR_materials_specular (colour, and a weight that scales the dielectric Fresnel to f90);
 // - KHR_materials_sheen: a Charlie-distribution lobe over the base, which keeps
 //   1 − max(sheenColor)·E_sheen of the base (the extension's albedo scaling);
+// - KHR_materials_anisotropy stretches the base's GGX lobe along a tangent direction;
 // - KHR_materials_clearcoat: a GGX lobe of IOR 1.5 over both, which keeps 1 − factor·E_coat.
 // E_sheen and E_coat are the layers' directional albedos (tables on the device); the layering is
 // then energy conserving by construction: a layer reflects E and passes on at most 1 − E.
@@ -87,6 +88,18 @@ PBR_FN float sheenBrdf(vec3 n, vec3 l, vec3 v, float sheenRoughness) {
     return D_Charlie(max(dot(n, h), 0.0f), sheenAlpha(sheenRoughness)) * V_Neubelt(NoL, NoV);
 }
 
+// KHR_materials_anisotropy: GGX with roughness αt along the anisotropy direction t and αb across
+// it (Burley 2012): D = 1 / (π αt αb ((t·h/αt)² + (b·h/αb)² + (n·h)²)²); αt = αb gives D_GGX.
+PBR_FN float D_GGXAnisotropic(float NoH, float ToH, float BoH, float at, float ab) {
+    float a2 = at * ab;
+    vec3 f = vec3(ab * ToH, at * BoH, a2 * NoH);
+    float w2 = a2 / max(dot(f, f), 1e-12f);
+    return a2 * w2 * w2 / kPi;
+}
+
+// The extension's roughness along the direction: mix(α, 1, anisotropy²); across it α.
+PBR_FN float anisotropicAlphaT(float alpha, float anisotropy) { return mix(alpha, 1.0f, anisotropy * anisotropy); }
+
 PBR_FN float maxComponent(vec3 c) { return max(c.x, max(c.y, c.z)); }
 
 // What the sheen passes on to the base: 1 − max(sheenColor)·E. For a light, the extension takes
@@ -113,6 +126,9 @@ struct LayeredSurface {
     float clearcoatRoughness;
     vec3 clearcoatNormal;
     float clearcoatAlbedoV;  // E_coat(n_c·v, clearcoat roughness)
+    float anisotropy;      // KHR_materials_anisotropy strength (0: isotropic, the core's D)
+    vec3 anisotropicT;     // the anisotropy direction, unit, ⟂ n
+    vec3 anisotropicB;     // n × t
 };
 
 // What the layers reflect toward v of light arriving from l, per unit irradiance at normal
@@ -137,7 +153,10 @@ PBR_FN LayerReflectance layeredReflectance(LayeredSurface s, vec3 l, vec3 v, flo
     if (NoL > 0.0f) {
         vec3 h = normalize(l + v);
         vec3 F = F_SchlickSG(s.f0, s.f90, max(dot(v, h), 0.0f));
-        float D = D_GGX(max(dot(s.n, h), 0.0f), s.roughness * s.roughness);
+        float alpha = s.roughness * s.roughness;
+        float D = s.anisotropy > 0.0f ? D_GGXAnisotropic(max(dot(s.n, h), 0.0f), dot(s.anisotropicT, h), dot(s.anisotropicB, h),
+                                                         anisotropicAlphaT(alpha, s.anisotropy), max(alpha, 1e-3f))
+                                      : D_GGX(max(dot(s.n, h), 0.0f), alpha);
         float G = G_Smith(NoL, NoV, kPunctual(s.roughness));
         float under = coatPasses;
         if (maxComponent(s.sheenColor) > 0.0f) {

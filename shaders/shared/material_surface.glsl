@@ -36,6 +36,9 @@ struct Surface {
     vec3 clearcoatNormal;  // the geometric normal unless a clearcoat normal map bends it
     vec3 sheenColor;
     float sheenRoughness;
+    float anisotropy;      // 0 without the extension or without a tangent frame
+    vec3 anisotropicT;     // unit, ⟂ n (zero when anisotropy is 0)
+    vec3 anisotropicB;
 };
 
 // A tangent-space normal-map texel of `slot` in the frame (t, b, n), its xy scaled by `scale`.
@@ -63,6 +66,30 @@ void readLayers(inout Surface s) {
     s.sheenRoughness = material.sheen.w;
     if (hasTexture(kTexSheenRoughness)) s.sheenRoughness *= sampleSlot(kTexSheenRoughness, material.texCoordD.x).a;
     s.sheenRoughness = clamp(s.sheenRoughness, 0.0, 1.0);
+}
+
+// KHR_materials_anisotropy: the direction (texture .rg in tangent space, else the tangent),
+// rotated by the material's rotation, carried to world space and made ⟂ to the shading normal.
+void readAnisotropy(inout Surface s, bool hasFrame, mat3 tangentFrame) {
+    s.anisotropy = 0.0;
+    s.anisotropicT = vec3(0.0);
+    s.anisotropicB = vec3(0.0);
+    float strength = material.anisotropy.x;
+    if (strength <= 0.0 || !hasFrame) return;
+    vec2 direction = vec2(1.0, 0.0);
+    if (hasTexture(kTexAnisotropy)) {
+        vec3 texel = sampleSlot(kTexAnisotropy, material.texCoordD.w).rgb;
+        direction = texel.rg * 2.0 - 1.0;
+        strength *= texel.b;
+    }
+    float c = material.anisotropy.y, sn = material.anisotropy.z;
+    direction = vec2(c * direction.x - sn * direction.y, sn * direction.x + c * direction.y);
+    vec3 t = tangentFrame * vec3(direction, 0.0);
+    t -= s.n * dot(s.n, t);
+    if (dot(t, t) < 1e-12 || strength <= 0.0) return;
+    s.anisotropy = clamp(strength, 0.0, 1.0);
+    s.anisotropicT = normalize(t);
+    s.anisotropicB = cross(s.n, s.anisotropicT);
 }
 
 Surface readSurface() {
@@ -105,6 +132,7 @@ Surface readSurface() {
     if (hasTexture(kTexNormal) && frame)
         s.n = mappedNormal(kTexNormal, material.texCoordA.z, material.params.z, mat3(s.tangent, b, n), s.normalLength);
     readLayers(s);
+    readAnisotropy(s, frame, mat3(s.tangent, b, n));
     if (s.clearcoat > 0.0 && hasTexture(kTexClearcoatNormal) && frame) {
         float unused;
         s.clearcoatNormal = mappedNormal(kTexClearcoatNormal, material.texCoordC.z, material.alpha.w,

@@ -94,6 +94,12 @@ void readSheen(const ExtensionReader& r, TextureSlotBuilder& slots, Material& ou
     out.sheen.roughnessTexture = r.texture(slots, "sheenRoughnessTexture");
 }
 
+void readAnisotropy(const ExtensionReader& r, TextureSlotBuilder& slots, Material& out) {
+    out.anisotropy.strength = r.number("anisotropyStrength", 0.0f, 0.0f, 1.0f);
+    out.anisotropy.rotation = r.number("anisotropyRotation", 0.0f, -kNoLimit, kNoLimit);
+    out.anisotropy.texture = r.texture(slots, "anisotropyTexture");
+}
+
 }  // namespace
 
 void readMaterialExtensions(const Context& ctx, const tinygltf::Material& m, const std::string& where,
@@ -108,6 +114,7 @@ void readMaterialExtensions(const Context& ctx, const tinygltf::Material& m, con
         else if (name == "KHR_materials_specular") readSpecular(r, slots, out);
         else if (name == "KHR_materials_clearcoat") readClearcoat(r, slots, out);
         else if (name == "KHR_materials_sheen") readSheen(r, slots, out);
+        else if (name == "KHR_materials_anisotropy") readAnisotropy(r, slots, out);
     }
 }
 

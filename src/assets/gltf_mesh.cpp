@@ -49,10 +49,14 @@ void computeBounds(Primitive& prim) {
     prim.boundsMax = hi;
 }
 
-// The normal map a material needs tangents for: its own, else its clearcoat's.
+// The tangent-space texture a material needs tangents for: its normal map, else its clearcoat's,
+// else its anisotropy direction (anisotropy without a texture runs along the UV set 0 tangent).
 const TextureSlot* tangentSpaceMap(const Material& m) {
+    static const TextureSlot kUvSet0;
     if (m.normal.present()) return &m.normal;
-    return m.clearcoat.normalTexture.present() ? &m.clearcoat.normalTexture : nullptr;
+    if (m.clearcoat.normalTexture.present()) return &m.clearcoat.normalTexture;
+    if (m.anisotropy.texture.present()) return &m.anisotropy.texture;
+    return m.anisotropy.strength > 0.0f ? &kUvSet0 : nullptr;
 }
 
 // The first tangent-space map among the primitive's materials (its own and its variants').

@@ -100,6 +100,11 @@ struct Material {
         float roughnessFactor = 0.0f;
         TextureSlot colorTexture, roughnessTexture;  // colour .rgb, roughness .a
     } sheen;
+    struct Anisotropy {  // KHR_materials_anisotropy: GGX stretched along a tangent-space direction
+        float strength = 0.0f;
+        float rotation = 0.0f;  // radians, counter-clockwise from the tangent
+        TextureSlot texture;    // .rg direction in [-1, 1] (tangent space), .b strength
+    } anisotropy;
 };
 
 // A triangle list ready for upload; strips and fans are already expanded.

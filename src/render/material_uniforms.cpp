@@ -1,9 +1,11 @@
 #include "render/material_uniforms.h"
 
+#include <cmath>
+
 namespace pbr {
 namespace {
 
-static_assert(sizeof(shader::MaterialUniforms) == (11 + 2 * shader::kTextureSlotCount) * 16,
+static_assert(sizeof(shader::MaterialUniforms) == (12 + 2 * shader::kTextureSlotCount) * 16,
               "std140 layout of MaterialUniforms");
 
 void writeTransform(shader::MaterialUniforms& u, int slot, const TextureSlot& tex) {
@@ -27,7 +29,8 @@ std::array<MaterialTexture, shader::kTextureSlotCount> materialTextures(const Ma
              {&m.sheen.colorTexture, Srgb},
              {&m.sheen.roughnessTexture, Linear},
              {&m.specular.texture, Linear},
-             {&m.specular.colorTexture, Srgb}}};
+             {&m.specular.colorTexture, Srgb},
+             {&m.anisotropy.texture, Linear}}};
 }
 
 shader::MaterialUniforms materialUniforms(const Material& m, bool hasTangents) {
@@ -52,7 +55,8 @@ shader::MaterialUniforms materialUniforms(const Material& m, bool hasTangents) {
     u.texCoordA = {sets[0], sets[1], sets[2], sets[3]};
     u.texCoordB = {sets[4], mask, hasTangents ? 1 : 0, 0};
     u.texCoordC = {sets[5], sets[6], sets[7], sets[8]};
-    u.texCoordD = {sets[9], sets[10], sets[11], 0};
+    u.texCoordD = {sets[9], sets[10], sets[11], sets[12]};
+    u.anisotropy = {m.anisotropy.strength, std::cos(m.anisotropy.rotation), std::sin(m.anisotropy.rotation), 0.0f};
     return u;
 }
 

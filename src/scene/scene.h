@@ -42,7 +42,8 @@ struct MaterialOverride {
     std::optional<bool> doubleSided;
     // KHR_materials_* layers (docs/scene-format.md, Material overrides).
     std::optional<bool> unlit;
-    std::optional<float> ior, specularFactor, clearcoatFactor, clearcoatRoughnessFactor, sheenRoughnessFactor;
+    std::optional<float> ior, specularFactor, clearcoatFactor, clearcoatRoughnessFactor, sheenRoughnessFactor,
+        anisotropyStrength;
     std::optional<glm::vec3> specularColorFactor, sheenColorFactor;
     // Texture replacements: resolved absolute paths of image files.
     std::optional<std::filesystem::path> baseColorTexture, metallicRoughnessTexture,
@@ -160,6 +161,7 @@ enum class DebugView {
     Shadow = shader::kViewShadow,
     Clearcoat = shader::kViewClearcoat,
     Sheen = shader::kViewSheen,
+    Anisotropy = shader::kViewAnisotropy,
 };
 
 // render.quality: a bundle of defaults (docs/shading.md, Quality presets); keys given beside it win.

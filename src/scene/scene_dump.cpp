@@ -55,6 +55,7 @@ json materialFields(const MaterialOverride& m) {
     if (m.clearcoatRoughnessFactor) j["clearcoatRoughness"] = num(*m.clearcoatRoughnessFactor);
     if (m.sheenColorFactor) j["sheenColor"] = vec(*m.sheenColorFactor);
     if (m.sheenRoughnessFactor) j["sheenRoughness"] = num(*m.sheenRoughnessFactor);
+    if (m.anisotropyStrength) j["anisotropy"] = num(*m.anisotropyStrength);
     for (const auto& [key, slot] : MaterialOverride::textureOverrides(m))
         if (*slot) j[key] = slot->value().string();
     return j;

@@ -54,7 +54,8 @@ const EnumTable<DebugView>& debugViewNames() {
         {DebugView::AaRoughness, "aa-roughness"},
         {DebugView::Shadow, "shadow"},
         {DebugView::Clearcoat, "clearcoat"},
-        {DebugView::Sheen, "sheen"}};
+        {DebugView::Sheen, "sheen"},
+        {DebugView::Anisotropy, "anisotropy"}};
     return t;
 }
 

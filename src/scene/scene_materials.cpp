@@ -67,6 +67,7 @@ void applyFactors(Material& m, const MaterialOverride& o) {
     if (o.clearcoatRoughnessFactor) m.clearcoat.roughnessFactor = *o.clearcoatRoughnessFactor;
     if (o.sheenColorFactor) m.sheen.colorFactor = *o.sheenColorFactor;
     if (o.sheenRoughnessFactor) m.sheen.roughnessFactor = *o.sheenRoughnessFactor;
+    if (o.anisotropyStrength) m.anisotropy.strength = *o.anisotropyStrength;
 }
 
 // The materials an override addresses: one by name or index, or all of them for the name "*".

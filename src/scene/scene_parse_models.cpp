@@ -24,7 +24,7 @@ const std::vector<std::string> kMaterialKeys = {
     "baseColorTexture", "metallicRoughnessTexture", "normalTexture", "occlusionTexture",
     "emissiveTexture", "unlit",          "ior",               "specular",
     "specularColor",  "clearcoat",       "clearcoatRoughness", "sheenColor",
-    "sheenRoughness"};
+    "sheenRoughness", "anisotropy"};
 
 std::optional<glm::quat> parseRotation(Diagnostics& d, const json& v, const std::string& ptr) {
     if (v.is_array()) {
@@ -94,6 +94,7 @@ void parseMaterialFields(ParseContext& ctx, ObjectReader& r, MaterialOverride& m
     r.number("clearcoatRoughness", m.clearcoatRoughnessFactor, kUnit);
     r.vec3("sheenColor", m.sheenColorFactor, kUnit);
     r.number("sheenRoughness", m.sheenRoughnessFactor, kUnit);
+    r.number("anisotropy", m.anisotropyStrength, kUnit);
     if (const json* v = r.get("alphaMode")) {
         // glTF spells these in capitals; accept either spelling.
         json lowered = v->is_string() ? json(lowerCase(v->get<std::string>())) : *v;

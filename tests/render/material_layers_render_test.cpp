@@ -195,3 +195,57 @@ TEST(MaterialLayersGpuVsCpu, CoatSheenIorAndSpecularColourMatchTheCpuLayers) {
 }
 
 }  // namespace
+
+namespace {
+
+// KHR_materials_anisotropy on the builtin sphere, whose tangents run along its azimuth
+// (t = (cos φ, 0, −sin φ) at normal (sin θ sin φ, cos θ, sin θ cos φ)): a point light's highlight
+// against the CPU layers with the same direction. Near the poles the azimuth degenerates; skipped.
+TEST(MaterialLayersGpuVsCpu, AnisotropicHighlightMatchesTheCpuLayers) {
+    Scene scene = darkSphereScene(81);
+    LightDesc light = pointLight({2.0f, 3.0f, 4.0f}, 2.0f, 5.0f);
+    scene.lights.push_back(light);
+    MaterialOverride& m = material0(scene);
+    const glm::vec3 base(0.95f, 0.64f, 0.54f);
+    m.baseColorFactor = glm::vec4(base, 1.0f);
+    m.metallicFactor = 1.0f;
+    m.roughnessFactor = 0.3f;
+    m.anisotropyStrength = 0.8f;
+    const Image image = render(scene);
+    float peak = 0.0f;
+    std::vector<std::pair<glm::vec4, glm::vec3>> checks;
+    overSphere(scene, image, 0.25f, [&](glm::vec4 p, glm::vec3 n, glm::vec3 v) {
+        using namespace pbr::shader;
+        if (std::abs(n.y) > 0.9f) return 0.0f;
+        const glm::vec3 toLight = light.position - n;
+        const float r = glm::length(toLight);
+        LayeredSurface s{};
+        s.baseColor = base;
+        s.metallic = 1.0f;
+        s.roughness = 0.3f;
+        s.specularWeight = 1.0f;
+        s.f0 = layeredF0(base, 1.0f, dielectricF0(1.5f, glm::vec3(1.0f)), 1.0f);
+        s.f90 = layeredF90(1.0f, 1.0f);
+        s.specularCompensation = glm::vec3(1.0f);
+        s.n = n;
+        s.clearcoatNormal = n;
+        s.anisotropy = 0.8f;
+        s.anisotropicT = glm::normalize(glm::vec3(n.z, 0.0f, -n.x));
+        s.anisotropicB = glm::cross(n, s.anisotropicT);
+        const LayerReflectance out = layeredReflectance(s, toLight / r, v, 0.0f);
+        const glm::vec3 expected = (out.diffuse + out.specular) * (light.r0 / r) * (light.r0 / r) * light.intensity;
+        checks.emplace_back(p, expected);
+        peak = std::max({peak, expected.r, expected.g, expected.b});
+        return 0.0f;
+    });
+    ASSERT_GT(checks.size(), 1500u);
+    EXPECT_GT(peak, 0.3f);
+    int failures = 0;
+    for (const auto& [got, expected] : checks)
+        for (int c = 0; c < 3; ++c)
+            if (std::abs(got[c] - expected[c]) > 0.025f * expected[c] + 2e-3f * peak && ++failures <= 5)
+                ADD_FAILURE() << "channel " << c << ": " << got[c] << " vs CPU " << expected[c];
+    EXPECT_EQ(failures, 0);
+}
+
+}  // namespace

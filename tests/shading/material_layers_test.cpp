@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <utility>
 
 #include "reference/reference_brdf.h"
 #include "shading/shading_test_util.h"
@@ -84,7 +85,7 @@ bool sameBits(const LayerReflectance& a, const LayerReflectance& b) {
     return std::memcmp(&a, &b, sizeof a) == 0;
 }
 
-TEST(MaterialLayers, ClearcoatZeroAndSheenColourZeroLeaveTheCoreExactly) {
+TEST(MaterialLayers, ClearcoatSheenAndAnisotropyZeroLeaveTheCoreExactly) {
     const vec3 v = polarDirection(0.6f, 0.0f), l = polarDirection(0.8f, 2.5f);
     const LayeredSurface core = coreSurface(vec3(0.7f, 0.3f, 0.9f), 0.3f, 0.4f);
     const LayerReflectance expected = layeredReflectance(core, l, v, 0.0f);
@@ -99,6 +100,11 @@ TEST(MaterialLayers, ClearcoatZeroAndSheenColourZeroLeaveTheCoreExactly) {
     sheened.sheenRoughness = 0.5f;
     sheened.sheenAlbedoV = 0.3f;
     EXPECT_TRUE(sameBits(layeredReflectance(sheened, l, v, 0.4f), expected));
+    LayeredSurface isotropic = core;
+    isotropic.anisotropy = 0.0f;
+    isotropic.anisotropicT = vec3(1.0f, 0.0f, 0.0f);
+    isotropic.anisotropicB = vec3(0.0f, 1.0f, 0.0f);
+    EXPECT_TRUE(sameBits(layeredReflectance(isotropic, l, v, 0.0f), expected));
 }
 
 TEST(MaterialLayers, SpecularWeightZeroIsLambert) {
@@ -115,6 +121,22 @@ TEST(MaterialLayers, SpecularWeightZeroIsLambert) {
         EXPECT_NEAR(r.diffuse.x, 0.6f / kPi * 0.7f, 1e-7f);
         EXPECT_NEAR(r.diffuse.z, 0.2f / kPi * 0.7f, 1e-7f);
     }
+}
+
+TEST(MaterialLayers, AnisotropicGgxIsGgxWhenIsotropicAndIntegratesToOne) {
+    for (float alpha : {0.05f, 0.3f, 0.8f})
+        for (float cosH : {0.3f, 0.8f, 0.99f}) {
+            const vec3 h = polarDirection(cosH, 0.7f);
+            EXPECT_NEAR(D_GGXAnisotropic(h.z, h.x, h.y, alpha, alpha), D_GGX(h.z, alpha), 2e-5f * D_GGX(h.z, alpha));
+        }
+    // ∫ D(h)(n·h) dω_h = 1 with t = +X, b = +Y: the stretched lobe is still normalised.
+    for (const auto& [at, ab] : {std::pair{0.3f, 0.1f}, std::pair{0.8f, 0.2f}, std::pair{1.0f, 0.5f}}) {
+        const double integral = integrateHemisphere(
+            [&](vec3 h) { return double(D_GGXAnisotropic(h.z, h.x, h.y, at, ab)) * h.z; }, 1024, 512);
+        EXPECT_NEAR(integral, 1.0, 3e-3) << "at " << at << " ab " << ab;
+    }
+    EXPECT_FLOAT_EQ(anisotropicAlphaT(0.2f, 0.0f), 0.2f);
+    EXPECT_FLOAT_EQ(anisotropicAlphaT(0.2f, 1.0f), 1.0f);
 }
 
 TEST(MaterialLayers, CharlieDistributionIntegratesToOne) {
@@ -159,6 +181,18 @@ TEST(MaterialLayers, WhiteFurnaceNeverReflectsMoreThanItReceives) {
                         EXPECT_GE(out, 0.3) << "metallic " << metallic << " roughness " << roughness
                                             << " n·v " << cosV << " coat " << coat << " sheen " << sheen;
                     }
+    // An anisotropic white metal (the stretched lobe under the isotropic masking term).
+    for (float cosV : {0.3f, 0.7f, 1.0f}) {
+        LayeredSurface s = coreSurface(vec3(1.0f), 1.0f, 0.3f);
+        s.anisotropy = 0.9f;
+        s.anisotropicT = vec3(1.0f, 0.0f, 0.0f);
+        s.anisotropicB = vec3(0.0f, 1.0f, 0.0f);
+        const vec3 v = polarDirection(cosV, 0.4f);
+        const double out = integrateHemisphere([&](vec3 l) { return double(total(layeredReflectance(s, l, v, 0.0f)).x); }, 512, 256);
+        worst = std::max(worst, out);
+        EXPECT_LE(out, 1.0 + 2e-3) << "anisotropic, n·v " << cosV;
+        EXPECT_GE(out, 0.3) << "anisotropic, n·v " << cosV;
+    }
     std::printf("brightest white furnace %.4f\n", worst);
 }
 
