@@ -107,7 +107,8 @@ FrameEvaluator::FrameEvaluator(const LoadedScene& rest) : base_(rest.scene) {
                   : !a.gltf.empty() ? int(std::floor(duration * fps_ + 1e-3f)) + 1
                                     : 1;
 
-    // Framing: the rest pose, and each frame of the clips (cheap: CPU matrices on node bounds).
+    // Framing: the rest pose, and each frame of the clips (cheap: CPU matrices on node bounds;
+    // skinned and morphed meshes are deformed on the CPU for their bounds, assets/deform.h).
     framing_ = {glm::vec3(std::numeric_limits<float>::max()),
                 glm::vec3(-std::numeric_limits<float>::max())};
     if (rest.framing) framing_ = *rest.framing;
@@ -123,15 +124,22 @@ FrameEvaluator::FrameEvaluator(const LoadedScene& rest) : base_(rest.scene) {
             p.model.meshes.reserve(placed.model.meshes.size());
             for (const Mesh& mesh : placed.model.meshes) {
                 Mesh box;
+                box.weights = mesh.weights;
                 for (const Primitive& prim : mesh.primitives) {
                     Primitive b;
                     b.boundsMin = prim.boundsMin, b.boundsMax = prim.boundsMax;
+                    if (prim.deformable()) {  // posed bounds deform the vertices themselves
+                        b.vertices = prim.vertices;
+                        b.skin = prim.skin;
+                        b.targets = prim.targets;
+                    }
                     box.primitives.push_back(std::move(b));
                 }
                 p.model.meshes.push_back(std::move(box));
             }
             p.model.instances = placed.model.instances;
             p.model.nodes = placed.model.nodes;
+            p.model.skins = placed.model.skins;
             probe.models.push_back(std::move(p));
         }
         for (int f = 0; f < frameCount_; ++f) {
@@ -183,7 +191,7 @@ void FrameEvaluator::poseModel(PlacedModel& placed, const RestModel& rest, const
     placed.model.instances = rest.instances;
     placed.model.cameras = rest.cameras;
     placed.model.lights = rest.lights;
-    placeByNodes(placed.model, worldMatrices(model, pose));
+    placeByNodes(placed.model, worldMatrices(model, pose), &pose);
 }
 
 void FrameEvaluator::apply(LoadedScene& loaded, int frame) const {

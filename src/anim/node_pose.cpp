@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "assets/deform.h"
 #include "core/error.h"
 
 namespace pbr::anim {
@@ -101,37 +102,18 @@ void applyAnimation(const Animation& animation, float time, NodePose& pose) {
 }
 
 std::vector<glm::mat4> worldMatrices(const Model& model, const NodePose& pose) {
-    const size_t count = model.nodes.size();
-    std::vector<glm::mat4> world(count);
-    std::vector<char> done(count, 0);
-    std::vector<size_t> chain;
-    for (size_t i = 0; i < count; ++i) {
-        // Walk up to the first finished ancestor (or a root), then down again.
-        chain.clear();
-        for (size_t n = i; !done[n];) {
-            chain.push_back(n);
-            PBR_CHECK(chain.size() <= count, "node cycle in a loaded model");
-            const int parent = model.nodes[n].parent;
-            if (parent < 0) break;
-            n = size_t(parent);
-        }
-        for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
-            const size_t n = *it;
-            const Node& node = model.nodes[n];
-            const glm::mat4 local =
-                node.matrix && !pose.animated[n]
-                    ? *node.matrix
-                    : trsMatrix(pose.translation[n], pose.rotation[n], pose.scale[n]);
-            world[n] = node.parent < 0 ? local : world[size_t(node.parent)] * local;
-            done[n] = 1;
-        }
+    std::vector<glm::mat4> locals(model.nodes.size());
+    for (size_t n = 0; n < locals.size(); ++n) {
+        const Node& node = model.nodes[n];
+        locals[n] = node.matrix && !pose.animated[n]
+                        ? *node.matrix
+                        : trsMatrix(pose.translation[n], pose.rotation[n], pose.scale[n]);
     }
-    return world;
+    return nodeWorlds(model.nodes, locals);
 }
 
-void placeByNodes(Model& model, const std::vector<glm::mat4>& worlds) {
-    for (MeshInstance& inst : model.instances)
-        if (inst.node >= 0) inst.world = worlds[size_t(inst.node)] * inst.local;
+void placeByNodes(Model& model, const std::vector<glm::mat4>& worlds, const NodePose* pose) {
+    poseInstances(model, worlds, pose ? &pose->weights : nullptr);
     for (Camera& cam : model.cameras)
         if (cam.node >= 0) cam.world = worlds[size_t(cam.node)];
     for (PunctualLight& light : model.lights) {

@@ -1,6 +1,6 @@
 // A glTF model's node graph evaluated at a time: local TRS per node (rest pose, then animation
 // channels), world matrices, and the model's instances, cameras and lights placed by them.
-// Skins (joint matrices from the node worlds) and morph targets (NodePose::weights) plug in here.
+// Skinned and morphed instances get their joint matrices and morph weights from the same pose.
 #pragma once
 
 #include <glm/glm.hpp>
@@ -33,7 +33,9 @@ void applyAnimation(const Animation& animation, float time, NodePose& pose);
 // World matrix of every node: parent world × local (matrix nodes keep their matrix).
 std::vector<glm::mat4> worldMatrices(const Model& model, const NodePose& pose);
 
-// Re-places the model's mesh instances, cameras and KHR lights by their nodes' world matrices.
-void placeByNodes(Model& model, const std::vector<glm::mat4>& worlds);
+// Re-places the model's mesh instances, cameras and KHR lights by their nodes' world matrices,
+// and re-poses skinned and morphed instances (joint matrices, weights: `pose`'s animated weights
+// when given, else the node's or mesh's; assets/deform.h).
+void placeByNodes(Model& model, const std::vector<glm::mat4>& worlds, const NodePose* pose = nullptr);
 
 }  // namespace pbr::anim

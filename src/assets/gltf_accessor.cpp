@@ -21,11 +21,13 @@ int componentCount(int type) {
         case TINYGLTF_TYPE_VEC2: return 2;
         case TINYGLTF_TYPE_VEC3: return 3;
         case TINYGLTF_TYPE_VEC4: return 4;
-        default: return 0;  // matrices: never a vertex attribute or index here
+        case TINYGLTF_TYPE_MAT4: return 16;  // inverseBindMatrices (float only: no column padding)
+        default: return 0;  // MAT2/MAT3: never read here
     }
 }
 
 std::string typeName(int components) {
+    if (components == 16) return "MAT4";
     return components == 1 ? "SCALAR" : "VEC" + std::to_string(components);
 }
 
@@ -98,7 +100,7 @@ AccessorView viewAccessor(const Context& ctx, int index, const std::string& wher
     if (csize == 0) check.error("unsupported componentType " + std::to_string(acc.componentType));
     if (view.components == 0 || !(allowedComponents & (1u << view.components))) {
         std::string allowed;
-        for (int c = 1; c <= 4; ++c)
+        for (int c = 1; c <= 16; ++c)
             if (allowedComponents & (1u << c)) allowed += (allowed.empty() ? "" : " or ") + typeName(c);
         check.error("type must be " + allowed);
     }

@@ -20,7 +20,7 @@ struct AccessorView {
     const uint8_t* data = nullptr;  // first element; null when there is no bufferView (zeros)
     size_t stride = 0;
     size_t count = 0;
-    int components = 0;     // 1 (SCALAR) .. 4 (VEC4)
+    int components = 0;     // 1 (SCALAR) .. 4 (VEC4), 16 (MAT4)
     int componentType = 0;  // TINYGLTF_COMPONENT_TYPE_*
     bool normalized = false;
     size_t sparseCount = 0;  // sparse substitution, applied after the base data
@@ -30,7 +30,7 @@ struct AccessorView {
 };
 
 // Bit for a component count in `allowedComponents` (kScalar | kVec3 ...).
-constexpr unsigned kScalar = 1u << 1, kVec2 = 1u << 2, kVec3 = 1u << 3, kVec4 = 1u << 4;
+constexpr unsigned kScalar = 1u << 1, kVec2 = 1u << 2, kVec3 = 1u << 3, kVec4 = 1u << 4, kMat4 = 1u << 16;
 
 // Validates accessor `index`, used as `use` ("POSITION", "indices") by glTF element `where`.
 // Throws InputError "<file>: <where>: accessor N (<use>): ..." for a bad index, type, component
@@ -61,7 +61,7 @@ float toFloat(const uint8_t* p, bool normalized) {
 
 template <class T, class Sink>
 void decodeAll(const AccessorView& view, Sink&& sink) {
-    float v[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+    float v[16] = {};
     const int n = view.components;
     if (view.data) {
         const uint8_t* p = view.data;

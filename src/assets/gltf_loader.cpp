@@ -8,6 +8,7 @@
 
 #include "assets/gltf_animation.h"
 #include "assets/gltf_context.h"
+#include "assets/gltf_deform.h"
 #include "assets/gltf_draco.h"
 #include "assets/gltf_meshopt.h"
 #include "assets/gltf_file_access.h"
@@ -81,13 +82,6 @@ void checkAssetVersion(const tinygltf::Model& doc, const std::string& file) {
     const std::string& min = doc.asset.minVersion;
     if (!min.empty() && min != "2.0")
         throw InputError(file, "asset.minVersion is '" + min + "'; pbrender reads glTF 2.0");
-}
-
-// Features pbrender draws without: said once each so nobody wonders why. (Animations play when
-// the scene's animation block asks for them; otherwise the file's rest pose is drawn.)
-void warnIgnoredFeatures(const tinygltf::Model& doc, const std::string& file, std::vector<std::string>& warnings) {
-    if (std::any_of(doc.nodes.begin(), doc.nodes.end(), [](const tinygltf::Node& n) { return n.skin >= 0; }))
-        warnings.push_back(file + ": skins ignored (meshes drawn in their bind pose)");
 }
 
 // tinygltf passes nlohmann's exception text on; for a .gltf that is not valid JSON, read it with
@@ -171,7 +165,6 @@ Model loadGltf(const std::filesystem::path& path, const GltfLoadOptions& options
     }
     checkAssetVersion(doc, file);
     checkExtensions(doc, file, model.warnings);
-    warnIgnoredFeatures(doc, file, model.warnings);
 
     gltf::decodeMeshoptBufferViews(doc, file);
     gltf::decodeDracoPrimitives(doc, file);
@@ -180,7 +173,9 @@ Model loadGltf(const std::filesystem::path& path, const GltfLoadOptions& options
     model.meshes.reserve(doc.meshes.size());
     for (size_t i = 0; i < doc.meshes.size(); ++i) model.meshes.push_back(gltf::convertMesh(ctx, i, model.materials));
     gltf::flattenScene(ctx, gltf::pickScene(ctx, options), model);
+    gltf::convertSkins(ctx, model);
     gltf::convertAnimations(ctx, model);
+    gltf::bindDeformers(ctx, model);
     return model;
 }
 

@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "assets/gltf_accessor.h"
+#include "assets/gltf_deform.h"
 #include "assets/tangents.h"
 
 namespace pbr::gltf {
@@ -21,19 +22,37 @@ const char* modeName(int mode) {
     }
 }
 
+// Replaces the per-vertex data of `prim` by that of vertices `source[i]` (skin and morph deltas too).
+void remapVertices(Primitive& prim, const std::vector<uint32_t>& source) {
+    auto remap = [&](auto& values, size_t per) {
+        if (values.empty()) return;
+        std::remove_reference_t<decltype(values)> out(source.size() * per);
+        for (size_t i = 0; i < source.size(); ++i)
+            for (size_t k = 0; k < per; ++k) out[i * per + k] = values[source[i] * per + k];
+        values = std::move(out);
+    };
+    remap(prim.vertices, 1);
+    remap(prim.skin.joints, size_t(prim.skin.sets));
+    remap(prim.skin.weights, size_t(prim.skin.sets));
+    for (MorphTarget& t : prim.targets) {
+        remap(t.position, 1);
+        remap(t.normal, 1);
+        remap(t.tangent, 1);
+    }
+}
+
 // Gives every triangle corner its own vertex and the face's normal (glTF: missing normals mean
 // flat shading).
 void makeFlat(Primitive& prim) {
-    std::vector<Vertex> flat(prim.indices.size());
-    for (size_t t = 0; t + 2 < prim.indices.size(); t += 3) {
-        Vertex* v = &flat[t];
-        for (int c = 0; c < 3; ++c) v[c] = prim.vertices[prim.indices[t + size_t(c)]];
+    prim.indices.resize(prim.indices.size() / 3 * 3);
+    remapVertices(prim, prim.indices);
+    for (size_t t = 0; t < prim.vertices.size(); t += 3) {
+        Vertex* v = &prim.vertices[t];
         glm::vec3 n = glm::cross(v[1].position - v[0].position, v[2].position - v[0].position);
         const float len = glm::length(n);
         n = len > 0.0f && std::isfinite(len) ? n / len : glm::vec3(0.0f, 0.0f, 1.0f);
         for (int c = 0; c < 3; ++c) v[c].normal = n;
     }
-    prim.vertices = std::move(flat);
     std::iota(prim.indices.begin(), prim.indices.end(), 0u);
 }
 
@@ -137,6 +156,8 @@ std::optional<Primitive> convertPrimitive(const Context& ctx, const tinygltf::Pr
         prim.indices = expandToTriangleList(prim.indices, mode);
     }
 
+    prim.skin = readInfluences(ctx, src, where, vertexCount);
+    prim.targets = readTargets(ctx, src, where, vertexCount);
     if (!hasNormals) makeFlat(prim);
     prim.hasTangents = hasTangents;
     if (!hasTangents && prim.material >= 0 && materials[size_t(prim.material)].normal.present()) {
@@ -147,6 +168,8 @@ std::optional<Primitive> convertPrimitive(const Context& ctx, const tinygltf::Pr
         generateTangents(prim.vertices, prim.indices, uvSet);
         prim.hasTangents = true;
     }
+    if (!hasTangents)  // generated (or no) tangents: a target's TANGENT deltas have no base
+        for (MorphTarget& t : prim.targets) t.tangent.clear();
     computeBounds(prim);
     return prim;
 }
@@ -174,14 +197,20 @@ Mesh convertMesh(const Context& ctx, size_t index, const std::vector<Material>& 
     const std::string where = element("meshes", index, src.name);
     Mesh mesh;
     mesh.name = src.name;
-    bool morphs = false;
     for (size_t p = 0; p < src.primitives.size(); ++p) {
-        morphs = morphs || !src.primitives[p].targets.empty();
-        std::optional<Primitive> prim =
-            convertPrimitive(ctx, src.primitives[p], where + " " + element("primitives", p), materials);
+        const std::string at = where + " " + element("primitives", p);
+        if (src.primitives[p].targets.size() != src.primitives[0].targets.size())
+            fail(ctx, at, std::to_string(src.primitives[p].targets.size()) + " morph targets, primitives[0] has " +
+                              std::to_string(src.primitives[0].targets.size()) + " (all primitives of a mesh have the same)");
+        std::optional<Primitive> prim = convertPrimitive(ctx, src.primitives[p], at, materials);
         if (prim) mesh.primitives.push_back(std::move(*prim));
     }
-    if (morphs) ctx.warnings->push_back(ctx.file + ": " + where + ": morph targets ignored (base shape drawn)");
+    const size_t targets = src.primitives.empty() ? 0 : src.primitives[0].targets.size();
+    if (!src.weights.empty() && src.weights.size() != targets)
+        fail(ctx, where, "weights has " + std::to_string(src.weights.size()) + " numbers for " +
+                             std::to_string(targets) + " morph targets");
+    mesh.weights.assign(targets, 0.0f);
+    for (size_t t = 0; t < src.weights.size(); ++t) mesh.weights[t] = float(src.weights[t]);
     return mesh;
 }
 

@@ -80,6 +80,13 @@ Node readNode(const Context& ctx, size_t index) {
     Node node;
     node.name = n.name;
     node.children = n.children;
+    node.mesh = n.mesh;
+    node.skin = n.skin;
+    for (size_t i = 0; i < n.weights.size(); ++i) {
+        if (!std::isfinite(float(n.weights[i])))
+            fail(ctx, where, "weights[" + std::to_string(i) + "] is not a finite 32-bit float");
+        node.weights.push_back(float(n.weights[i]));
+    }
     if (lengthOk(n.matrix, 16, "matrix")) {
         glm::mat4 m;
         for (int i = 0; i < 16; ++i) glm::value_ptr(m)[i] = float(n.matrix[size_t(i)]);  // column-major

@@ -31,6 +31,11 @@ void worldBounds(const Model& model, glm::vec3& lo, glm::vec3& hi) {
     lo = glm::vec3(std::numeric_limits<float>::max());
     hi = glm::vec3(-std::numeric_limits<float>::max());
     for (const MeshInstance& inst : model.instances) {
+        if (inst.posedBounds) {  // skinned or morphed: the deformed vertices' box (assets/deform.h)
+            lo = glm::min(lo, inst.posedMin);
+            hi = glm::max(hi, inst.posedMax);
+            continue;
+        }
         for (const Primitive& prim : model.meshes[inst.mesh].primitives) {
             for (int corner = 0; corner < 8; ++corner) {
                 const glm::vec3 p((corner & 1) ? prim.boundsMax.x : prim.boundsMin.x,

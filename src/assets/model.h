@@ -82,18 +82,44 @@ struct Material {
     TextureSlot baseColor, metallicRoughness, normal, occlusion, emissive;
 };
 
+// JOINTS_n/WEIGHTS_n of a skinned primitive: `sets` groups of four influences per vertex
+// (JOINTS_0/WEIGHTS_0, and JOINTS_1/WEIGHTS_1 when present), vertex v's set s at [v * sets + s].
+struct SkinInfluences {
+    int sets = 0;  // 0 (not skinned), 1 or 2
+    std::vector<glm::uvec4> joints;  // indices into the skin's joints
+    std::vector<glm::vec4> weights;
+    uint32_t maxJoint = 0;  // largest joint index with a non-zero weight (checked against the skin)
+};
+
+// One morph target's deltas per vertex; an attribute the target lacks is empty.
+struct MorphTarget {
+    std::vector<glm::vec3> position, normal, tangent;
+};
+
 // A triangle list ready for upload; strips and fans are already expanded.
 struct Primitive {
     std::vector<Vertex> vertices;
     std::vector<uint32_t> indices;  // always a triangle list, every index < vertices.size()
     int material = -1;              // index into Model::materials; -1 = glTF default material
     bool hasTangents = false;       // tangents supplied or generated (needed for normal maps)
-    glm::vec3 boundsMin{0.0f}, boundsMax{0.0f};  // object space
+    glm::vec3 boundsMin{0.0f}, boundsMax{0.0f};  // object space, undeformed
+    SkinInfluences skin;               // per vertex, parallel to `vertices`
+    std::vector<MorphTarget> targets;  // every primitive of a mesh has the same number
+    bool deformable() const { return skin.sets > 0 || !targets.empty(); }
 };
 
 struct Mesh {
     std::string name;
     std::vector<Primitive> primitives;
+    std::vector<float> weights;  // the mesh's default morph weights (one per target; zeros if absent)
+};
+
+// A glTF skin: joint nodes and their inverse bind matrices (identity when the file has none).
+struct Skin {
+    std::string name;
+    std::vector<int> joints;  // indices into Model::nodes
+    std::vector<glm::mat4> inverseBind;
+    int skeleton = -1;  // informational: joint matrices use world matrices, as the spec says
 };
 
 // A mesh placed in the world by the flattened node hierarchy.
@@ -103,6 +129,14 @@ struct MeshInstance {
     std::string nodeName;
     int node = -1;  // index into Model::nodes (-1: built-in models, which have no node graph)
     glm::mat4 local{1.0f};  // EXT_mesh_gpu_instancing: this instance's transform under its node
+    // Deformation at the current pose (src/assets/deform.h). A skinned instance's `world` is the
+    // identity: its joint matrices place it (the spec ignores the skinned node's own transform).
+    int skin = -1;                         // index into Model::skins
+    std::vector<glm::mat4> joints;         // world(joint) · inverseBind, one per skin joint
+    std::vector<float> weights;            // morph weights (node, else mesh defaults, or animated)
+    bool posedBounds = false;              // posedMin/Max hold the deformed mesh's bounds
+    glm::vec3 posedMin{0.0f}, posedMax{0.0f};  // in the model's space (world already applied)
+    bool deformed() const { return skin >= 0 || !weights.empty(); }
 };
 
 // A glTF node as the file defines it, kept so animations can re-pose the hierarchy at any time.
@@ -114,6 +148,9 @@ struct Node {
     glm::quat rotation{1.0f, 0.0f, 0.0f, 0.0f};
     glm::vec3 scale{1.0f};
     std::optional<glm::mat4> matrix;  // when set, replaces T·R·S (glTF forbids animating it)
+    int mesh = -1;
+    int skin = -1;
+    std::vector<float> weights;  // the node's morph weights (empty: the mesh's defaults)
 };
 
 // T·R·S of `translation`, `rotation`, `scale` (or `matrix` when set): the node's local transform.
@@ -178,6 +215,7 @@ struct Model {
     std::vector<PunctualLight> lights;
     std::vector<Camera> cameras;
     std::vector<Node> nodes;          // the file's node graph (empty for built-in models)
+    std::vector<Skin> skins;
     std::vector<Animation> animations;
     std::vector<std::string> warnings;  // e.g. used-but-unsupported extensions (one line)
 

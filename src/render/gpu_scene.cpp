@@ -172,7 +172,9 @@ std::shared_ptr<GpuModel> uploadGeometry(gpu::Context& ctx, const Model& model) 
     auto gpuModel = std::make_shared<GpuModel>();
     for (const Mesh& mesh : model.meshes) {
         auto& prims = gpuModel->meshes.emplace_back();
+        auto& deform = gpuModel->deform.emplace_back();
         for (const Primitive& prim : mesh.primitives) {
+            deform.push_back(prim.indices.empty() ? DeformBuffers{} : uploadDeformBuffers(ctx, prim));
             if (prim.indices.empty()) {
                 prims.emplace_back();
                 continue;
@@ -330,6 +332,9 @@ GpuScene uploadScene(gpu::Context& ctx, const Pipelines& pipelines, const Defaul
         ctx.device().updateDescriptorSets(writes, {});
     }
     for (const auto& [model, textures] : used) gpuScene.textures += textures.size();
+    gpuScene.deform.prepare(ctx, pipelines, scene, [&](size_t mi, size_t mesh, size_t prim) -> const DeformBuffers& {
+        return gpuScene.models[mi]->deform[mesh][prim];
+    });
     refreshScene(gpuScene, scene);
     return gpuScene;
 }
@@ -341,6 +346,7 @@ void refreshScene(GpuScene& gpuScene, const LoadedScene& scene) {
         std::memcpy(static_cast<std::byte*>(gpuScene.materialUniforms.mapped) + i * gpuScene.materialStride, &u, sizeof u);
     }
     gpuScene.draws.clear();
+    gpuScene.deform.begin();
     gpuScene.triangles = 0;
     for (size_t mi = 0; mi < scene.models.size(); ++mi) {
         const PlacedModel& placed = scene.models[mi];
@@ -364,7 +370,11 @@ void refreshScene(GpuScene& gpuScene, const LoadedScene& scene) {
                 draw.masked = mat.alphaMode == AlphaMode::Mask;
                 draw.doubleSided = mat.doubleSided;
                 draw.mirrored = draw.constants.normalMatrix[3][3] < 0.0f;
-                draw.center = glm::vec3(world * glm::vec4((prim.boundsMin + prim.boundsMax) * 0.5f, 1.0f));
+                draw.center = inst.posedBounds  // a deformed mesh's undeformed bounds may be far off
+                                  ? glm::vec3(placed.transform * glm::vec4((inst.posedMin + inst.posedMax) * 0.5f, 1.0f))
+                                  : glm::vec3(world * glm::vec4((prim.boundsMin + prim.boundsMax) * 0.5f, 1.0f));
+                draw.deformed = GpuDeform::deforms(inst, prim);
+                if (draw.deformed) draw.deform = gpuScene.deform.write({mi, size_t(inst.mesh), p}, inst, prim);
                 gpuScene.draws.push_back(draw);
                 gpuScene.triangles += prim.indices.size() / 3;
             }

@@ -3,8 +3,9 @@
 //   by every scene and frame that uses the same model (same file, same texture overrides);
 // - GpuScene: the scene's material descriptor sets and material-uniform buffer, built once per
 //   LoadedScene::contentId;
-// - refreshScene: per frame, rewrites the material uniforms and the draw list (world matrices)
-//   from the LoadedScene's current values. No texture or geometry is touched.
+// - refreshScene: per frame, rewrites the material uniforms, the pose buffer (joint matrices and
+//   morph weights, render/gpu_deform.h) and the draw list (world matrices) from the LoadedScene's
+//   current values. No texture or geometry is touched.
 #pragma once
 
 #include <map>
@@ -15,6 +16,7 @@
 
 #include "gpu/resources.h"
 #include "scene/loaded_scene.h"
+#include "render/gpu_deform.h"
 #include "render/pipelines.h"
 
 namespace pbr {
@@ -34,10 +36,13 @@ struct Draw {
     bool doubleSided = false;
     bool mirrored = false;  // negative determinant: winding flips
     glm::vec3 center{0.0f};  // world-space centre, for back-to-front sorting of blended draws
+    bool deformed = false;   // skinned or morphed: pbr_deformed.vert with `deform` at set 2
+    DeformBinding deform;
 };
 
 struct GpuModel {
     std::vector<std::vector<std::pair<gpu::Buffer, gpu::Buffer>>> meshes;  // [mesh][primitive]: vertices, indices
+    std::vector<std::vector<DeformBuffers>> deform;  // [mesh][primitive]: skin influences, morph deltas
     std::map<std::pair<int, TexelEncoding>, gpu::Image> textures;  // (image, how its texels are decoded)
     std::map<int, vk::raii::Sampler> samplers;                             // by glTF sampler index
     size_t textureUploads = 0;
@@ -60,6 +65,7 @@ struct GpuScene {
     vk::DeviceSize materialStride = 0;
     vk::raii::DescriptorPool pool = nullptr;
     std::vector<vk::raii::DescriptorSet> materialSets;
+    GpuDeform deform;         // pose buffer and set-2 descriptor sets of deformed draws
     std::vector<Draw> draws;  // opaque and masked first, then blended (unsorted); set by refreshScene
     size_t triangles = 0;
     size_t textures = 0;        // distinct textures the scene samples

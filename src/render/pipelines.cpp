@@ -4,6 +4,7 @@
 #include "gpu/pipeline.h"
 #include "pbr.frag.spv.h"
 #include "pbr.vert.spv.h"
+#include "pbr_deformed.vert.spv.h"
 #include "sky.frag.spv.h"
 #include "sky.vert.spv.h"
 
@@ -58,6 +59,17 @@ vk::raii::DescriptorSetLayout materialSetLayout(const vk::raii::Device& device) 
     return device.createDescriptorSetLayout({.bindingCount = uint32_t(bindings.size()), .pBindings = bindings.data()});
 }
 
+vk::raii::DescriptorSetLayout deformSetLayout(const vk::raii::Device& device) {
+    auto storage = [](uint32_t binding, vk::DescriptorType type) {
+        return vk::DescriptorSetLayoutBinding{
+            .binding = binding, .descriptorType = type, .descriptorCount = 1, .stageFlags = Stage::eVertex};
+    };
+    const std::array bindings = {storage(0, vk::DescriptorType::eStorageBufferDynamic),
+                                 storage(1, vk::DescriptorType::eStorageBuffer),
+                                 storage(2, vk::DescriptorType::eStorageBuffer)};
+    return device.createDescriptorSetLayout({.bindingCount = uint32_t(bindings.size()), .pBindings = bindings.data()});
+}
+
 std::vector<vk::VertexInputAttributeDescription> vertexAttributes() {
     return {{0, 0, vk::Format::eR32G32B32Sfloat, uint32_t(offsetof(Vertex, position))},
             {1, 0, vk::Format::eR32G32B32Sfloat, uint32_t(offsetof(Vertex, normal))},
@@ -67,34 +79,47 @@ std::vector<vk::VertexInputAttributeDescription> vertexAttributes() {
             {5, 0, vk::Format::eR32G32B32A32Sfloat, uint32_t(offsetof(Vertex, color))}};
 }
 
-}  // namespace
-
-Pipelines::Pipelines(const gpu::Context& ctx, vk::SampleCountFlagBits sampleCount) : samples(sampleCount) {
-    const vk::raii::Device& device = ctx.device();
-    frameLayout = frameSetLayout(device);
-    materialLayout = materialSetLayout(device);
-    const std::array setLayouts = {*frameLayout, *materialLayout};
-    const vk::PushConstantRange push{.stageFlags = Stage::eVertex, .offset = 0, .size = sizeof(DrawConstants)};
-    layout = device.createPipelineLayout({.setLayoutCount = uint32_t(setLayouts.size()),
-                                          .pSetLayouts = setLayouts.data(),
-                                          .pushConstantRangeCount = 1,
-                                          .pPushConstantRanges = &push});
-
+gpu::GraphicsPipelineDesc forwardDesc(vk::PipelineLayout layout, vk::SampleCountFlagBits samples, bool blend,
+                                      std::span<const uint32_t> vertexSpirv) {
     gpu::GraphicsPipelineDesc desc;
-    desc.vertexSpirv = pbr_vert_spv;
+    desc.vertexSpirv = vertexSpirv;
     desc.fragmentSpirv = pbr_frag_spv;
-    desc.layout = *layout;
+    desc.layout = layout;
     desc.bindings = {{0, sizeof(Vertex), vk::VertexInputRate::eVertex}};
     desc.attributes = vertexAttributes();
     desc.colorFormat = kColorFormat;
     desc.depthFormat = kDepthFormat;
     desc.samples = samples;
     desc.dynamicCullAndFrontFace = true;
-    opaque = gpu::createGraphicsPipeline(device, desc);
+    desc.blend = blend;  // BLEND: premultiplied over, no depth write
+    desc.depthWrite = !blend;
+    return desc;
+}
 
-    desc.blend = true;
-    desc.depthWrite = false;
-    blend = gpu::createGraphicsPipeline(device, desc);
+}  // namespace
+
+vk::Pipeline Pipelines::deformed(bool blendPipeline) const {
+    vk::raii::Pipeline& pipeline = blendPipeline ? blendDeformed_ : opaqueDeformed_;
+    if (!*pipeline)
+        pipeline = gpu::createGraphicsPipeline(*device_, forwardDesc(*layout, samples, blendPipeline, pbr_deformed_vert_spv));
+    return *pipeline;
+}
+
+Pipelines::Pipelines(const gpu::Context& ctx, vk::SampleCountFlagBits sampleCount) : samples(sampleCount) {
+    const vk::raii::Device& device = ctx.device();
+    frameLayout = frameSetLayout(device);
+    materialLayout = materialSetLayout(device);
+    deformLayout = deformSetLayout(device);
+    device_ = &device;
+    const std::array setLayouts = {*frameLayout, *materialLayout, *deformLayout};
+    const vk::PushConstantRange push{.stageFlags = Stage::eVertex, .offset = 0, .size = sizeof(DrawConstants)};
+    layout = device.createPipelineLayout({.setLayoutCount = uint32_t(setLayouts.size()),
+                                          .pSetLayouts = setLayouts.data(),
+                                          .pushConstantRangeCount = 1,
+                                          .pPushConstantRanges = &push});
+
+    opaque = gpu::createGraphicsPipeline(device, forwardDesc(*layout, samples, false, pbr_vert_spv));
+    blend = gpu::createGraphicsPipeline(device, forwardDesc(*layout, samples, true, pbr_vert_spv));
 
     gpu::GraphicsPipelineDesc skyDesc;
     skyDesc.vertexSpirv = sky_vert_spv;

@@ -43,6 +43,15 @@ struct Pipelines {
     vk::raii::Pipeline opaque = nullptr;  // OPAQUE and MASK materials; cull mode/front face dynamic
     vk::raii::Pipeline blend = nullptr;   // BLEND materials: premultiplied over, no depth write
     vk::raii::Pipeline sky = nullptr;     // full-screen environment background
+    vk::raii::DescriptorSetLayout deformLayout = nullptr;  // set 2: pose, influences, morph deltas
+
+    // opaque/blend with pbr_deformed.vert (skinned and morphed draws), built on first use: most
+    // scenes have none, and pipeline creation JIT-compiles on lavapipe.
+    vk::Pipeline deformed(bool blend) const;
+
+  private:
+    const vk::raii::Device* device_ = nullptr;
+    mutable vk::raii::Pipeline opaqueDeformed_ = nullptr, blendDeformed_ = nullptr;
 };
 
 }  // namespace pbr

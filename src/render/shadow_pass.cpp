@@ -6,6 +6,7 @@
 
 #include "gpu/pipeline.h"
 #include "shadow.vert.spv.h"
+#include "shadow_deformed.vert.spv.h"
 #include "shadow_mask.frag.spv.h"
 
 namespace pbr {
@@ -28,6 +29,7 @@ std::vector<std::byte> contentKey(std::span<const Draw> draws, std::span<const s
         append(static_cast<VkBuffer>(d.indices));
         append(d.indexCount);
         append(d.constants.model);
+        if (d.deformed) append(d.deform.poseHash);  // the joint matrices and weights of the slice
     }
     append(views.size());  // non-empty even without views: the placeholder is a content too
     return key;
@@ -62,6 +64,17 @@ gpu::GraphicsPipelineDesc depthOnly(vk::PipelineLayout layout) {
 ShadowPipelines::ShadowPipelines(const gpu::Context& ctx, const Pipelines& forward)
     : ctx_(ctx), layout_(*forward.layout) {
     opaque_ = gpu::createGraphicsPipeline(ctx.device(), depthOnly(layout_));
+}
+
+vk::Pipeline ShadowPipelines::deformed(bool masked) {
+    vk::raii::Pipeline& pipeline = masked ? maskedDeformed_ : opaqueDeformed_;
+    if (!*pipeline) {
+        gpu::GraphicsPipelineDesc desc = depthOnly(layout_);
+        desc.vertexSpirv = shadow_deformed_vert_spv;
+        if (masked) desc.fragmentSpirv = shadow_mask_frag_spv;
+        pipeline = gpu::createGraphicsPipeline(ctx_.device(), desc);
+    }
+    return *pipeline;
 }
 
 vk::Pipeline ShadowPipelines::masked() {
@@ -134,8 +147,13 @@ void ShadowMaps::render(gpu::Context& ctx, ShadowPipelines* pipes, vk::PipelineL
                 vk::Pipeline bound{};
                 for (const Draw& d : draws) {
                     if (d.blend) continue;
-                    const vk::Pipeline wanted = d.masked ? pipes->masked() : pipes->opaque();
+                    const vk::Pipeline wanted = d.deformed ? pipes->deformed(d.masked)
+                                                : d.masked   ? pipes->masked()
+                                                             : pipes->opaque();
                     if (wanted != bound) cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, bound = wanted);
+                    if (d.deformed)
+                        cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, layout, 2, {d.deform.set},
+                                               {d.deform.poseOffset});
                     if (d.masked) cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, layout, 1, {d.material}, {});
                     const DrawConstants constants{d.constants.model, views[size_t(layer)].viewProj};
                     cmd.pushConstants<DrawConstants>(layout, vk::ShaderStageFlagBits::eVertex, 0, constants);

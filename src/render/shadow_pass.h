@@ -26,12 +26,14 @@ public:
     ShadowPipelines(const gpu::Context& ctx, const Pipelines& forward);
     vk::Pipeline opaque() const { return *opaque_; }  // no fragment stage
     vk::Pipeline masked();                             // alpha-mask discard (shadow_mask.frag)
+    vk::Pipeline deformed(bool masked);                // shadow_deformed.vert (skins, morphs); on first use
 
 private:
     const gpu::Context& ctx_;
     vk::PipelineLayout layout_;
     vk::raii::Pipeline opaque_ = nullptr;
     vk::raii::Pipeline masked_ = nullptr;
+    vk::raii::Pipeline opaqueDeformed_ = nullptr, maskedDeformed_ = nullptr;
 };
 
 class ShadowMaps {
