@@ -34,7 +34,7 @@ pbr_test_suite(scene   DEPS pbr_scene)
 pbr_test_suite(shading DEPS pbr_core glm::glm)
 pbr_test_suite(environment DEPS pbr_environment)
 pbr_test_suite(anim    DEPS pbr_anim pbr_assets)
-pbr_test_suite(render  DEPS pbr_render pbr_compare OpenImageIO::OpenImageIO LABELS gpu)
+pbr_test_suite(render  DEPS pbr_render pbr_anim pbr_compare OpenImageIO::OpenImageIO LABELS gpu)
 pbr_test_suite(cli     DEPS pbr_cli OpenImageIO::OpenImageIO LABELS gpu NEEDS_EXE)
 
 # Fuzz targets' corpora replayed through their entry points (tests/fuzz, docs/fuzzing.md): ctest -L fuzz

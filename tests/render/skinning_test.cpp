@@ -1,0 +1,140 @@
+// Skins and morph targets on the device against the CPU evaluation (assets/deform.h): a posed
+// frame rendered with GPU deformation (pbr_deformed.vert, shadow_deformed.vert) equals the same
+// frame rendered from vertices deformed on the CPU and drawn rigidly. And a frame sequence
+// re-poses in place: the next frame's joint matrices reach the shader without a new upload.
+#include <gtest/gtest.h>
+
+#include "anim/frame_scene.h"
+#include "assets/asset_root.h"
+#include "assets/deform.h"
+#include "render_test_util.h"
+
+namespace pbr::test {
+namespace {
+
+// Automatic camera, studio light, a sun that casts shadows onto the model itself, 96².
+Scene animatedScene(const std::filesystem::path& path, const std::string& clip) {
+    Scene scene;
+    scene.models.push_back(gltfModel(path));
+    LightDesc sun;
+    sun.type = LightType::Directional;
+    sun.direction = glm::normalize(glm::vec3(-0.4f, -1.0f, -0.6f));
+    sun.intensity = 2.0f;
+    scene.lights.push_back(sun);
+    scene.render.width = 96;
+    scene.render.height = 96;
+    scene.render.msaa = 1;
+    scene.render.background = BackgroundKind::Transparent;
+    scene.animation.present = true;
+    GltfAnimationRef ref;
+    ref.model = 0;
+    if (clip != "all") ref.name = clip;
+    scene.animation.gltf.push_back(ref);
+    return scene;
+}
+
+LoadedScene loadFrame(const Scene& scene, int frame) {
+    RenderStats stats;
+    LoadedScene loaded = loadScene(scene, stats);
+    const anim::FrameEvaluator frames(loaded);
+    frames.apply(loaded, frame);
+    return loaded;
+}
+
+// The frame with every deformed instance replaced by a rigid copy of its mesh whose vertices
+// deformVertex moved: what the GPU must draw, computed on the CPU.
+LoadedScene bakedOnCpu(const LoadedScene& posed) {
+    LoadedScene baked = posed;
+    baked.contentId = posed.contentId + (uint64_t(1) << 40);  // other geometry: a new upload
+    for (size_t mi = 0; mi < baked.models.size(); ++mi) {
+        Model& model = baked.models[mi].model;
+        baked.scene.models[mi].path += ".cpu";  // its own device model (they are cached by path)
+        for (MeshInstance& inst : model.instances) {
+            if (!inst.deformed()) continue;
+            Mesh mesh = model.meshes[size_t(inst.mesh)];
+            for (Primitive& prim : mesh.primitives) {
+                const Primitive source = prim;
+                for (size_t v = 0; v < prim.vertices.size(); ++v) {
+                    const DeformedVertex d = deformVertex(source, v, inst.joints, inst.weights);
+                    prim.vertices[v].position = d.position;
+                    prim.vertices[v].normal = d.normal;
+                    prim.vertices[v].tangent = glm::vec4(d.tangent, prim.vertices[v].tangent.w);
+                }
+                prim.skin = {};
+                prim.targets.clear();
+            }
+            model.meshes.push_back(std::move(mesh));
+            inst.mesh = int(model.meshes.size() - 1);
+            inst.skin = -1;
+            inst.joints.clear();
+            inst.weights.clear();  // posedBounds stay: the same framing and shadow fit
+        }
+    }
+    return baked;
+}
+
+struct Difference {
+    int pixels = 0;  // pixels where a channel differs by more than 0.01
+    float max = 0.0f;
+};
+
+Difference difference(const Image& a, const Image& b) {
+    Difference d;
+    for (size_t i = 0; i < a.pixelCount(); ++i) {
+        float m = 0.0f;
+        for (int c = 0; c < 4; ++c)
+            m = std::max(m, std::abs(a.pixels[i * 4 + c] - b.pixels[i * 4 + c]));
+        d.pixels += m > 0.01f;
+        d.max = std::max(d.max, m);
+    }
+    return d;
+}
+
+// Measured on lavapipe: 0 pixels differ by more than 0.01 for every model (max difference
+// ~1e-5: the GPU and CPU round the joint blend differently). A bug gives hundreds: the GPU
+// drawing the bind pose instead of CesiumMan's walk at frame 10 differs in 1000+ pixels.
+void expectGpuMatchesCpu(const std::filesystem::path& path, const std::string& clip, int frame) {
+    const LoadedScene posed = loadFrame(animatedScene(path, clip), frame);
+    RenderStats stats;
+    const Image gpu = sharedRenderer().render(posed, stats);
+    const Image cpu = sharedRenderer().render(bakedOnCpu(posed), stats);
+    const Difference d = difference(gpu, cpu);
+    ::testing::Test::RecordProperty("differing_pixels", d.pixels);
+    EXPECT_LE(d.pixels, 2) << path << " frame " << frame << ": max difference " << d.max;
+    EXPECT_GT(coveredPixels(gpu), 96 * 96 / 50) << "an empty frame matching an empty frame";
+}
+
+TEST(Skinning, GpuSkinMatchesTheCpuEvaluation) {
+    REQUIRE_ASSETS();
+    const auto models = assetRoot() / "models";
+    expectGpuMatchesCpu(models / "CesiumMan" / "glTF" / "CesiumMan.gltf", "all", 10);
+    expectGpuMatchesCpu(models / "SimpleSkin" / "glTF" / "SimpleSkin.gltf", "all", 30);
+}
+
+TEST(Skinning, GpuMorphMatchesTheCpuEvaluation) {
+    REQUIRE_ASSETS();
+    const auto models = assetRoot() / "models";
+    expectGpuMatchesCpu(models / "AnimatedMorphCube" / "glTF-Quantized" / "AnimatedMorphCube.gltf",
+                        "all", 75);
+}
+
+TEST(Skinning, FramesReposeInPlaceWithoutANewUpload) {
+    REQUIRE_ASSETS();
+    const Scene scene =
+        animatedScene(assetRoot() / "models" / "CesiumMan" / "glTF" / "CesiumMan.gltf", "all");
+    RenderStats stats;
+    LoadedScene loaded = loadScene(scene, stats);
+    const anim::FrameEvaluator frames(loaded);
+    frames.apply(loaded, 0);
+    const uint64_t id = loaded.contentId;
+    const Image first = sharedRenderer().render(loaded, stats);
+    frames.apply(loaded, 12);
+    EXPECT_EQ(loaded.contentId, id) << "a new pose must not be new geometry";
+    const Image again = sharedRenderer().render(loaded, stats);
+    EXPECT_FALSE(bitIdentical(first, again)) << "frame 12's pose did not reach the shader";
+    EXPECT_TRUE(bitIdentical(again, sharedRenderer().render(loadFrame(scene, 12), stats)))
+        << "re-posing in place differs from a fresh upload of frame 12";
+}
+
+}  // namespace
+}  // namespace pbr::test
