@@ -94,6 +94,14 @@ SkinInfluences readInfluences(const Context& ctx, const tinygltf::Primitive& src
 
 std::vector<MorphTarget> readTargets(const Context& ctx, const tinygltf::Primitive& src,
                                      const std::string& where, size_t vertexCount) {
+    // Targets may share accessors, so a small file could ask for targets × vertices of deltas
+    // far beyond its own size: cap them (3 × 2^26 vec3 is 2.25 GiB).
+    constexpr size_t kMaxDeltas = size_t(1) << 26;
+    if (!src.targets.empty() && vertexCount > kMaxDeltas / src.targets.size())
+        fail(ctx, where,
+             std::to_string(src.targets.size()) + " morph targets of " +
+                 std::to_string(vertexCount) + " vertices exceed the limit of " +
+                 std::to_string(kMaxDeltas) + " deltas per attribute");
     std::vector<MorphTarget> targets(src.targets.size());
     for (size_t t = 0; t < src.targets.size(); ++t) {
         const std::string at = where + " targets[" + std::to_string(t) + "]";

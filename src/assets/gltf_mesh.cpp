@@ -210,7 +210,11 @@ Mesh convertMesh(const Context& ctx, size_t index, const std::vector<Material>& 
         fail(ctx, where, "weights has " + std::to_string(src.weights.size()) + " numbers for " +
                              std::to_string(targets) + " morph targets");
     mesh.weights.assign(targets, 0.0f);
-    for (size_t t = 0; t < src.weights.size(); ++t) mesh.weights[t] = float(src.weights[t]);
+    for (size_t t = 0; t < src.weights.size(); ++t) {
+        mesh.weights[t] = float(src.weights[t]);
+        if (!std::isfinite(mesh.weights[t]))
+            fail(ctx, where, "weights[" + std::to_string(t) + "] is not a finite 32-bit float");
+    }
     return mesh;
 }
 

@@ -7,6 +7,7 @@
 #include "anim/frame_scene.h"
 #include "assets/asset_root.h"
 #include "assets/deform.h"
+#include "compare/compare.h"
 #include "render_test_util.h"
 
 namespace pbr::test {
@@ -134,6 +135,37 @@ TEST(Skinning, FramesReposeInPlaceWithoutANewUpload) {
     EXPECT_FALSE(bitIdentical(first, again)) << "frame 12's pose did not reach the shader";
     EXPECT_TRUE(bitIdentical(again, sharedRenderer().render(loadFrame(scene, 12), stats)))
         << "re-posing in place differs from a fresh upload of frame 12";
+}
+
+double flipMean(const Image& reference, const Image& candidate) {
+    compare::Tolerance tolerance;
+    tolerance.flipMean = 1.0;
+    return compare::compareImages(compare::makeCompareInputs(reference, candidate, true), tolerance)
+        .flipStats.mean;
+}
+
+// The compressed forms carry their skin and morph data through the decoders: posed mid-animation
+// (where wrong influences or deltas would move whole limbs), they render like the plain forms.
+// Measured FLIP means at 96²: CesiumMan Draco frame 10 0.0036, AnimatedMorphCube quantized frame
+// 60 0.0012 (the quantisation of positions and deltas). Tolerance 0.01, as for the rest pose in
+// compressed_meshes_test.cpp.
+TEST(Skinning, CompressedFormsPoseLikeThePlainForms) {
+    REQUIRE_ASSETS();
+    const auto models = assetRoot() / "models";
+    RenderStats stats;
+    auto frame = [&](const std::filesystem::path& path, int f) {
+        return sharedRenderer().render(loadFrame(animatedScene(path, "all"), f), stats);
+    };
+    const double draco =
+        flipMean(frame(models / "CesiumMan" / "glTF" / "CesiumMan.gltf", 10),
+                 frame(models / "CesiumMan" / "glTF-Draco" / "CesiumMan.gltf", 10));
+    const double quantized = flipMean(
+        frame(models / "AnimatedMorphCube" / "glTF" / "AnimatedMorphCube.gltf", 60),
+        frame(models / "AnimatedMorphCube" / "glTF-Quantized" / "AnimatedMorphCube.gltf", 60));
+    ::testing::Test::RecordProperty("flip_draco", std::to_string(draco));
+    ::testing::Test::RecordProperty("flip_quantized", std::to_string(quantized));
+    EXPECT_LT(draco, 0.01);
+    EXPECT_LT(quantized, 0.01);
 }
 
 }  // namespace
