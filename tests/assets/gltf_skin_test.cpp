@@ -210,8 +210,18 @@ TEST(GltfSkin, BadSkinDataNamesTheElement) {
 // (2,0,0) and turns its normal by (1,0,0).
 std::filesystem::path morphDoc(const std::string& name, const std::string& meshWeights,
                                const std::string& nodeMore, const std::string& extra = "",
-                               int targetsOfSecondPrimitive = -1) {
+                               int targetsOfSecondPrimitive = -1, int animatedWeightsPerKey = 0) {
     test::GltfBuilder b;
+    std::string animation;
+    if (animatedWeightsPerKey > 0) {  // a LINEAR weights channel on node 0 with two keys
+        const int times = b.scalars(std::vector<float>{0, 1}, test::kFloat);
+        const int values =
+            b.scalars(std::vector<float>(size_t(2 * animatedWeightsPerKey), 0.5f), test::kFloat);
+        animation =
+            ",\"animations\":[{\"channels\":[{\"sampler\":0,\"target\":{\"node\":0,"
+            "\"path\":\"weights\"}}],\"samplers\":[{\"input\":" +
+            std::to_string(times) + ",\"output\":" + std::to_string(values) + "}]}]";
+    }
     const int pos = b.floats(std::vector<glm::vec3>{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}});
     const int nrm = b.floats(std::vector<glm::vec3>(3, glm::vec3(0, 0, 1)));
     const int d0 = b.floats(std::vector<glm::vec3>{{0, 0, 1}, {0, 0, 0}, {0, 0, 0}});
@@ -229,7 +239,7 @@ std::filesystem::path morphDoc(const std::string& name, const std::string& meshW
     return b.write(test::testDir(), name,
                    "\"meshes\":[{\"primitives\":[" + prim + second + "]" + meshWeights +
                        "}],\"nodes\":[{\"mesh\":0" + nodeMore + "}],\"scenes\":[{\"nodes\":[0]}]" +
-                       extra);
+                       extra + animation);
 }
 
 TEST(GltfMorph, MeshWeightsAreTheDefaultAndNodeWeightsOverrideThem) {
@@ -273,6 +283,10 @@ TEST(GltfMorph, BadMorphDataNamesTheElement) {
                 HasSubstr("meshes[0]: weights has 1 numbers for 2 morph targets"));
     EXPECT_THAT(test::loadError(morphDoc("nw.gltf", "", ",\"weights\":[1,2,3]")),
                 HasSubstr("nodes[0]: weights has 3 numbers, mesh 0 has 2 morph targets"));
+    // A weights channel of 3 values per key for a mesh of 2 targets.
+    EXPECT_THAT(test::loadError(morphDoc("ch.gltf", "", "", "", -1, 3)),
+                HasSubstr("animations[0].channels[0]: animates 3 weights of node 0, whose mesh has "
+                          "2 morph targets"));
     EXPECT_THAT(test::loadError(morphDoc("two.gltf", "", "", "", 1)),
                 HasSubstr("meshes[0] primitives[1]: 1 morph targets, primitives[0] has 2"));
 }
