@@ -29,8 +29,12 @@ size_t modelDeviceBytes(const PlacedModel& placed) {
     for (const ImageData& image : placed.model.images)
         bytes += size_t(image.width) * image.height * 4 * 4 / 3;  // RGBA8 + mip chain
     for (const Mesh& mesh : placed.model.meshes)
-        for (const Primitive& prim : mesh.primitives)
+        for (const Primitive& prim : mesh.primitives) {
             bytes += prim.vertices.size() * sizeof(Vertex) + prim.indices.size() * sizeof(uint32_t);
+            // render/gpu_deform: 64 bytes of influences per skinned vertex, 3 vec4 per morph delta
+            if (prim.skin.sets > 0) bytes += prim.vertices.size() * 64;
+            bytes += prim.targets.size() * prim.vertices.size() * 48;
+        }
     return bytes;
 }
 

@@ -105,36 +105,16 @@ void expectGpuMatchesCpu(const std::filesystem::path& path, const std::string& c
     EXPECT_GT(coveredPixels(gpu), 96 * 96 / 50) << "an empty frame matching an empty frame";
 }
 
-TEST(Skinning, GpuSkinMatchesTheCpuEvaluation) {
+// Each test is its own process under ctest (~1.3 s of device and environment set-up on
+// lavapipe), so the models share two tests.
+TEST(Skinning, GpuDeformationMatchesTheCpuEvaluation) {
     REQUIRE_ASSETS();
     const auto models = assetRoot() / "models";
     expectGpuMatchesCpu(models / "CesiumMan" / "glTF" / "CesiumMan.gltf", "all", 10);
     expectGpuMatchesCpu(models / "SimpleSkin" / "glTF" / "SimpleSkin.gltf", "all", 30);
-}
-
-TEST(Skinning, GpuMorphMatchesTheCpuEvaluation) {
-    REQUIRE_ASSETS();
-    const auto models = assetRoot() / "models";
+    expectGpuMatchesCpu(models / "Fox" / "glTF" / "Fox.gltf", "Run", 5);
     expectGpuMatchesCpu(models / "AnimatedMorphCube" / "glTF-Quantized" / "AnimatedMorphCube.gltf",
                         "all", 75);
-}
-
-TEST(Skinning, FramesReposeInPlaceWithoutANewUpload) {
-    REQUIRE_ASSETS();
-    const Scene scene =
-        animatedScene(assetRoot() / "models" / "CesiumMan" / "glTF" / "CesiumMan.gltf", "all");
-    RenderStats stats;
-    LoadedScene loaded = loadScene(scene, stats);
-    const anim::FrameEvaluator frames(loaded);
-    frames.apply(loaded, 0);
-    const uint64_t id = loaded.contentId;
-    const Image first = sharedRenderer().render(loaded, stats);
-    frames.apply(loaded, 12);
-    EXPECT_EQ(loaded.contentId, id) << "a new pose must not be new geometry";
-    const Image again = sharedRenderer().render(loaded, stats);
-    EXPECT_FALSE(bitIdentical(first, again)) << "frame 12's pose did not reach the shader";
-    EXPECT_TRUE(bitIdentical(again, sharedRenderer().render(loadFrame(scene, 12), stats)))
-        << "re-posing in place differs from a fresh upload of frame 12";
 }
 
 double flipMean(const Image& reference, const Image& candidate) {
@@ -144,21 +124,35 @@ double flipMean(const Image& reference, const Image& candidate) {
         .flipStats.mean;
 }
 
-// The compressed forms carry their skin and morph data through the decoders: posed mid-animation
-// (where wrong influences or deltas would move whole limbs), they render like the plain forms.
-// Measured FLIP means at 96²: CesiumMan Draco frame 10 0.0036, AnimatedMorphCube quantized frame
-// 60 0.0012 (the quantisation of positions and deltas). Tolerance 0.01, as for the rest pose in
+// A frame sequence re-poses in place: the next frame's pose reaches the shader with the same
+// upload, and the result equals a fresh upload of that frame. And the compressed forms carry
+// their skin and morph data through the decoders: posed mid-animation (where wrong influences or
+// deltas would move whole limbs), they render like the plain forms. Measured FLIP means at 96²:
+// CesiumMan Draco frame 10 0.0036, AnimatedMorphCube quantized frame 60 0.0012 (the
+// quantisation of positions and deltas). Tolerance 0.01, as for the rest pose in
 // compressed_meshes_test.cpp.
-TEST(Skinning, CompressedFormsPoseLikeThePlainForms) {
+TEST(Skinning, FramesReposeInPlaceAndCompressedFormsPoseLikeThePlainForms) {
     REQUIRE_ASSETS();
     const auto models = assetRoot() / "models";
+    const Scene scene = animatedScene(models / "CesiumMan" / "glTF" / "CesiumMan.gltf", "all");
     RenderStats stats;
+    LoadedScene loaded = loadScene(scene, stats);
+    const anim::FrameEvaluator frames(loaded);
+    frames.apply(loaded, 0);
+    const uint64_t id = loaded.contentId;
+    const Image first = sharedRenderer().render(loaded, stats);
+    frames.apply(loaded, 10);
+    EXPECT_EQ(loaded.contentId, id) << "a new pose must not be new geometry";
+    const Image plain = sharedRenderer().render(loaded, stats);
+    EXPECT_FALSE(bitIdentical(first, plain)) << "frame 10's pose did not reach the shader";
+    EXPECT_TRUE(bitIdentical(plain, sharedRenderer().render(loadFrame(scene, 10), stats)))
+        << "re-posing in place differs from a fresh upload of frame 10";
+
     auto frame = [&](const std::filesystem::path& path, int f) {
         return sharedRenderer().render(loadFrame(animatedScene(path, "all"), f), stats);
     };
     const double draco =
-        flipMean(frame(models / "CesiumMan" / "glTF" / "CesiumMan.gltf", 10),
-                 frame(models / "CesiumMan" / "glTF-Draco" / "CesiumMan.gltf", 10));
+        flipMean(plain, frame(models / "CesiumMan" / "glTF-Draco" / "CesiumMan.gltf", 10));
     const double quantized = flipMean(
         frame(models / "AnimatedMorphCube" / "glTF" / "AnimatedMorphCube.gltf", 60),
         frame(models / "AnimatedMorphCube" / "glTF-Quantized" / "AnimatedMorphCube.gltf", 60));
