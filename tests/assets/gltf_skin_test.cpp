@@ -291,6 +291,18 @@ TEST(GltfMorph, BadMorphDataNamesTheElement) {
                 HasSubstr("meshes[0] primitives[1]: 1 morph targets, primitives[0] has 2"));
 }
 
+TEST(GltfSkin, ASkinOnAMeshWithoutJointsIsIgnoredWithAWarning) {
+    const Model m =
+        loadGltf(morphDoc("nojoints.gltf", "", ",\"skin\":0", ",\"skins\":[{\"joints\":[0]}]"));
+    EXPECT_EQ(m.instances[0].skin, -1);
+    EXPECT_TRUE(m.instances[0].joints.empty());
+    ASSERT_EQ(m.warnings.size(), 1u);
+    EXPECT_THAT(
+        m.warnings[0],
+        HasSubstr(
+            "nojoints.gltf: nodes[0]: skin 0 on a mesh without JOINTS_0; drawn without skinning"));
+}
+
 TEST(GltfSkin, SampleModelsLoadTheirSkins) {
     REQUIRE_ASSETS();
     const auto models = test::assetRoot() / "models";
