@@ -57,6 +57,18 @@ PixelRange overSphere(const Scene& scene, const Image& image, float minNoV, F pe
     return range;
 }
 
+// Every (device pixel, CPU value) pair within the tolerance of tests/render/gpu_vs_cpu_test.cpp
+// (tessellation: 1.5% + 0.1% of the peak) plus the device table's bilinear albedos (1% of the
+// layers' share, 0.1% of the peak); the first five misses are reported.
+void expectPixelsMatchCpu(const std::vector<std::pair<glm::vec4, glm::vec3>>& checks, float peak) {
+    int failures = 0;
+    for (const auto& [got, expected] : checks)
+        for (int c = 0; c < 3; ++c)
+            if (std::abs(got[c] - expected[c]) > 0.025f * expected[c] + 2e-3f * peak && ++failures <= 5)
+                ADD_FAILURE() << "channel " << c << ": " << got[c] << " vs CPU " << expected[c];
+    EXPECT_EQ(failures, 0);
+}
+
 TEST(MaterialLayersFurnace, CoatAndSheenOverWhiteMetalReflectExactlyOne) {
     for (const auto& [coat, sheen] : {std::pair{1.0f, 0.0f}, std::pair{0.0f, 1.0f}, std::pair{1.0f, 1.0f}}) {
         Scene scene = furnaceScene();
@@ -184,19 +196,8 @@ TEST(MaterialLayersGpuVsCpu, CoatSheenIorAndSpecularColourMatchTheCpuLayers) {
     });
     ASSERT_GT(checks.size(), 1500u);
     EXPECT_GT(peak, 0.05f);
-    // As tests/render/gpu_vs_cpu_test.cpp (tessellation: 1.5% + 0.1% of the peak), plus the
-    // device table's bilinear albedos (1% of the layers' share).
-    int failures = 0;
-    for (const auto& [got, expected] : checks)
-        for (int c = 0; c < 3; ++c)
-            if (std::abs(got[c] - expected[c]) > 0.025f * expected[c] + 2e-3f * peak && ++failures <= 5)
-                ADD_FAILURE() << "channel " << c << ": " << got[c] << " vs CPU " << expected[c];
-    EXPECT_EQ(failures, 0);
+    expectPixelsMatchCpu(checks, peak);
 }
-
-}  // namespace
-
-namespace {
 
 // KHR_materials_anisotropy on the builtin sphere, whose tangents run along its azimuth
 // (t = (cos φ, 0, −sin φ) at normal (sin θ sin φ, cos θ, sin θ cos φ)): a point light's highlight
@@ -240,12 +241,7 @@ TEST(MaterialLayersGpuVsCpu, AnisotropicHighlightMatchesTheCpuLayers) {
     });
     ASSERT_GT(checks.size(), 1500u);
     EXPECT_GT(peak, 0.3f);
-    int failures = 0;
-    for (const auto& [got, expected] : checks)
-        for (int c = 0; c < 3; ++c)
-            if (std::abs(got[c] - expected[c]) > 0.025f * expected[c] + 2e-3f * peak && ++failures <= 5)
-                ADD_FAILURE() << "channel " << c << ": " << got[c] << " vs CPU " << expected[c];
-    EXPECT_EQ(failures, 0);
+    expectPixelsMatchCpu(checks, peak);
 }
 
 }  // namespace
