@@ -11,6 +11,13 @@ endif()
 
 option(PBRENDER_WERROR "Treat compiler warnings as errors" ON)
 option(PBRENDER_TESTS "Build the test suite" ON)
+# Unity build: each target's sources compile in batches of 8, so the heavy headers (Vulkan-Hpp,
+# CLI11, nlohmann-json, GoogleTest) are parsed and instantiated once per batch: a clean build takes
+# about a third of the CPU time (docs/build.md). OFF gives the quickest one-file rebuilds.
+option(PBRENDER_UNITY_BUILD "Compile each target's sources in unity batches" ON)
+if(PBRENDER_UNITY_BUILD)
+  set(CMAKE_UNITY_BUILD ON)
+endif()
 option(PBRENDER_FUZZ "Build the libFuzzer targets (clang only; tools/fuzz.sh, docs/fuzzing.md)" OFF)
 set(PBRENDER_ASSET_ROOT "${CMAKE_SOURCE_DIR}/../shared/assets" CACHE PATH
     "Default root of the shared third-party test assets (models/, environments/, references/)")

@@ -14,11 +14,6 @@ struct GpuInfluences {
 };
 static_assert(sizeof(GpuInfluences) == 64, "std430 layout of Influences");
 
-template <class T>
-std::span<const std::byte> bytesOf(const std::vector<T>& v) {
-    return std::as_bytes(std::span(v));
-}
-
 uint64_t fnv1a(const std::byte* data, size_t size) {
     uint64_t h = 1469598103934665603ull;
     for (size_t i = 0; i < size; ++i) h = (h ^ uint64_t(data[i])) * 1099511628211ull;
@@ -42,7 +37,7 @@ DeformBuffers uploadDeformBuffers(gpu::Context& ctx, const Primitive& prim) {
             }
         }
         out.influences =
-            gpu::createHostBuffer(ctx, bytesOf(inf), vk::BufferUsageFlagBits::eStorageBuffer);
+            gpu::createHostBuffer(ctx, std::as_bytes(std::span(inf)), vk::BufferUsageFlagBits::eStorageBuffer);
     }
     if (!prim.targets.empty()) {
         std::vector<glm::vec4> deltas(prim.targets.size() * count * 3, glm::vec4(0.0f));
@@ -56,7 +51,7 @@ DeformBuffers uploadDeformBuffers(gpu::Context& ctx, const Primitive& prim) {
             }
         }
         out.deltas =
-            gpu::createHostBuffer(ctx, bytesOf(deltas), vk::BufferUsageFlagBits::eStorageBuffer);
+            gpu::createHostBuffer(ctx, std::as_bytes(std::span(deltas)), vk::BufferUsageFlagBits::eStorageBuffer);
     }
     return out;
 }

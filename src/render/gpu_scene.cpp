@@ -16,11 +16,6 @@
 namespace pbr {
 namespace {
 
-template <class T>
-std::span<const std::byte> bytesOf(const std::vector<T>& v) {
-    return std::as_bytes(std::span(v));
-}
-
 vk::SamplerAddressMode addressMode(Wrap w) {
     switch (w) {
         case Wrap::ClampToEdge: return vk::SamplerAddressMode::eClampToEdge;
@@ -113,7 +108,7 @@ DefaultTextures::DefaultTextures(gpu::Context& ctx) {
                                    .extent = {1, 1},
                                    .usage = vk::ImageUsageFlagBits::eSampled | vk::ImageUsageFlagBits::eTransferDst});
     const std::vector<uint8_t> pixel = {255, 255, 255, 255};
-    const std::array levels = {bytesOf(pixel)};
+    const std::array levels = {std::as_bytes(std::span(pixel))};
     gpu::uploadLevels(ctx, white, levels);
     sampler = createSampler(ctx, Sampler{});
     clampSampler = createSampler(ctx, Sampler{.mipmaps = false, .wrapS = Wrap::ClampToEdge, .wrapT = Wrap::ClampToEdge});
@@ -143,8 +138,8 @@ std::shared_ptr<GpuModel> uploadGeometry(gpu::Context& ctx, const Model& model) 
                 prims.emplace_back();
                 continue;
             }
-            prims.emplace_back(gpu::createHostBuffer(ctx, bytesOf(prim.vertices), vk::BufferUsageFlagBits::eVertexBuffer),
-                               gpu::createHostBuffer(ctx, bytesOf(prim.indices), vk::BufferUsageFlagBits::eIndexBuffer));
+            prims.emplace_back(gpu::createHostBuffer(ctx, std::as_bytes(std::span(prim.vertices)), vk::BufferUsageFlagBits::eVertexBuffer),
+                               gpu::createHostBuffer(ctx, std::as_bytes(std::span(prim.indices)), vk::BufferUsageFlagBits::eIndexBuffer));
         }
     }
     return gpuModel;

@@ -16,10 +16,6 @@ using nlohmann::json;
 
 namespace {
 
-std::string q(const fs::path& p) {
-    return "'" + p.string() + "'";
-}
-
 struct BadInput {
     const char* name;
     // Writes what the case needs into `dir`; returns the arguments after `pbrender`.
@@ -33,7 +29,7 @@ std::string renderModel(const fs::path& dir, const std::string& model) {
               R"({"version": 1, "render": {"width": 32, "height": 32, "msaa": 1},
         "models": [{"path": ")" +
                   model + "\"}]}");
-    return "render " + q(dir / "scene.json") + " -o " + q(dir / "a.png");
+    return "render " + shellQuoted(dir / "scene.json") + " -o " + shellQuoted(dir / "a.png");
 }
 
 std::string renderGltf(const fs::path& dir, const json& gltf) {
@@ -63,7 +59,7 @@ std::string glb(const std::string& jsonText, uint32_t declaredLength, uint32_t c
 std::string scene(const fs::path& dir, const std::string& body) {
     writeText(dir / "scene.json",
               "{\"version\": 1, \"render\": {\"width\": 32, \"height\": 32}" + body + "}");
-    return "render " + q(dir / "scene.json") + " -o " + q(dir / "a.png");
+    return "render " + shellQuoted(dir / "scene.json") + " -o " + shellQuoted(dir / "a.png");
 }
 
 const float kNaN = std::numeric_limits<float>::quiet_NaN();
@@ -74,23 +70,23 @@ const std::vector<BadInput> kCases = {
     {"SceneIsADirectory",
      [](const fs::path& d) {
          fs::create_directory(d / "s.json");
-         return "validate " + q(d / "s.json");
+         return "validate " + shellQuoted(d / "s.json");
      },
      {"s.json", "is a directory"}},
     {"SceneIsAFifo",
      [](const fs::path& d) {
          mkfifo((d / "s.json").c_str(), 0600);
-         return "render " + q(d / "s.json") + " -o " + q(d / "a.png");
+         return "render " + shellQuoted(d / "s.json") + " -o " + shellQuoted(d / "a.png");
      },
      {"s.json", "is not a regular file (a FIFO)"}},
     {"ValidateFifo",
      [](const fs::path& d) {
          mkfifo((d / "s.json").c_str(), 0600);
-         return "validate " + q(d / "s.json");
+         return "validate " + shellQuoted(d / "s.json");
      },
      {"s.json", "is not a regular file (a FIFO)"}},
     {"SceneIsDevZero",
-     [](const fs::path& d) { return "render /dev/zero -o " + q(d / "a.png"); },
+     [](const fs::path& d) { return "render /dev/zero -o " + shellQuoted(d / "a.png"); },
      {"/dev/zero", "is not a regular file (a character device)"}},
     {"SceneIsDevUrandom",
      [](const fs::path&) { return std::string("validate /dev/urandom"); },
@@ -110,14 +106,14 @@ const std::vector<BadInput> kCases = {
     {"ToleranceIsDevZero",
      [](const fs::path& d) {
          writeText(d / "b.png", "x");
-         return "compare " + q(d / "b.png") + " " + q(d / "b.png") + " --tolerance /dev/zero";
+         return "compare " + shellQuoted(d / "b.png") + " " + shellQuoted(d / "b.png") + " --tolerance /dev/zero";
      },
      {"/dev/zero", "is not a regular file"}},
     {"ToleranceIsAFifo",
      [](const fs::path& d) {
          mkfifo((d / "t.json").c_str(), 0600);
-         return "compare " + q(d / "x.png") + " " + q(d / "y.png") + " --tolerance " +
-                q(d / "t.json");
+         return "compare " + shellQuoted(d / "x.png") + " " + shellQuoted(d / "y.png") + " --tolerance " +
+                shellQuoted(d / "t.json");
      },
      {"t.json", "is not a regular file (a FIFO)"}},
     // Numbers.
@@ -153,14 +149,14 @@ const std::vector<BadInput> kCases = {
     {"DuplicateNestedKey",
      [](const fs::path& d) {
          writeText(d / "scene.json", R"({"version": 1, "camera": {"fov": 30, "fov": 60}})");
-         return "validate " + q(d / "scene.json");
+         return "validate " + shellQuoted(d / "scene.json");
      },
      {"scene.json:/camera/fov", "duplicate key 'fov'"}},
     {"DuplicateToleranceKey",
      [](const fs::path& d) {
          writeText(d / "t.json", R"({"threshold": 0.1, "threshold": 0.5})");
-         return "compare " + q(d / "x.png") + " " + q(d / "y.png") + " --tolerance " +
-                q(d / "t.json");
+         return "compare " + shellQuoted(d / "x.png") + " " + shellQuoted(d / "y.png") + " --tolerance " +
+                shellQuoted(d / "t.json");
      },
      {"t.json:/threshold", "duplicate key 'threshold'"}},
     {"DuplicateAov",
@@ -292,14 +288,14 @@ const std::vector<BadInput> kCases = {
     // Render targets beyond the device's memory are refused before anything is allocated (this
     // was "vk::Image::bindMemory: ErrorOutOfDeviceMemory", exit 1).
     {"RenderTargetsBeyondDeviceMemory",
-     [](const fs::path& d) { return "render --width 16384 --height 16384 -o " + q(d / "a.png"); },
+     [](const fs::path& d) { return "render --width 16384 --height 16384 -o " + shellQuoted(d / "a.png"); },
      {"render.width/height", "16384x16384 at 4x MSAA needs 32.0 GiB of render targets"}},
     // A scene's own outputs stay in its folder: `../` or an absolute path could overwrite any file.
     {"SceneOutputLeavesItsFolderWithDotDot",
      [](const fs::path& d) {
          fs::create_directory(d / "sub");
          writeText(d / "sub" / "s.json", R"({"version": 1, "output": "x/../../a.png"})");
-         return "render " + q(d / "sub" / "s.json");
+         return "render " + shellQuoted(d / "sub" / "s.json");
      },
      {"s.json:/output", "is outside the scene's folder", "--allow-external-paths"}},
     {"SceneOutputIsAnAbsolutePathElsewhere",
@@ -307,7 +303,7 @@ const std::vector<BadInput> kCases = {
          fs::create_directory(d / "sub");
          writeText(d / "sub" / "s.json",
                    R"({"version": 1, "output": ["sub.png", ")" + (d / "a.png").string() + "\"]}");
-         return "render " + q(d / "sub" / "s.json");
+         return "render " + shellQuoted(d / "sub" / "s.json");
      },
      {"s.json:/output/1", "is outside the scene's folder"}},
 };

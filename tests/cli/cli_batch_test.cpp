@@ -43,10 +43,6 @@ std::string frameName(const fs::path& dir, const std::string& stem, int frame,
     return (dir / (stem + buf + ext)).string();
 }
 
-std::string q(const fs::path& p) {
-    return "'" + p.string() + "'";
-}
-
 // Bit-identical pixels (files differ anyway: EXR headers carry a capture date).
 bool samePixels(const fs::path& a, const fs::path& b) {
     const pbr::Image x = pbr::readImageRaw(a), y = pbr::readImageRaw(b);
@@ -57,8 +53,8 @@ bool samePixels(const fs::path& a, const fs::path& b) {
 TEST(CliBatch, RendersEveryFrameToAPattern) {
     const auto dir = freshTempDir("batch_all");
     const auto scene = writeScene(dir);
-    const RunResult r = runPbrender("render " + q(scene) + " -o " + q(dir / "f_####.exr") + " -o " +
-                                    q(dir / "f_%04d.png"));
+    const RunResult r = runPbrender("render " + shellQuoted(scene) + " -o " + shellQuoted(dir / "f_####.exr") + " -o " +
+                                    shellQuoted(dir / "f_%04d.png"));
     ASSERT_EQ(r.exitCode, 0) << r.err;
     for (int f = 0; f < 6; ++f) {
         EXPECT_TRUE(fs::exists(frameName(dir, "f", f))) << f;
@@ -74,21 +70,21 @@ TEST(CliBatch, RendersEveryFrameToAPattern) {
 
 TEST(CliBatch, SeveralFramesNeedAPattern) {
     const auto dir = freshTempDir("batch_nopattern");
-    const RunResult r = runPbrender("render " + q(writeScene(dir)) + " -o " + q(dir / "still.png"));
+    const RunResult r = runPbrender("render " + shellQuoted(writeScene(dir)) + " -o " + shellQuoted(dir / "still.png"));
     EXPECT_EQ(r.exitCode, 2);
     EXPECT_TRUE(contains(r.err, "still.png")) << r.err;
     EXPECT_TRUE(contains(r.err, "####")) << r.err;
     EXPECT_FALSE(fs::exists(dir / "still.png"));
     EXPECT_EQ(
-        runPbrender("render " + q(writeScene(dir)) + " --frames 2-9 -o " + q(dir / "f_##.png"))
+        runPbrender("render " + shellQuoted(writeScene(dir)) + " --frames 2-9 -o " + shellQuoted(dir / "f_##.png"))
             .exitCode,
         2);
-    EXPECT_EQ(runPbrender("render " + q(writeScene(dir)) + " --frame 1 --frames 0-2 -o " +
-                          q(dir / "f_##.png"))
+    EXPECT_EQ(runPbrender("render " + shellQuoted(writeScene(dir)) + " --frame 1 --frames 0-2 -o " +
+                          shellQuoted(dir / "f_##.png"))
                   .exitCode,
               2);
     // One frame of an animation may go to a plain name.
-    EXPECT_EQ(runPbrender("render " + q(writeScene(dir)) + " --frame 4 -o " + q(dir / "still.png"))
+    EXPECT_EQ(runPbrender("render " + shellQuoted(writeScene(dir)) + " --frame 4 -o " + shellQuoted(dir / "still.png"))
                   .exitCode,
               0);
     EXPECT_TRUE(fs::exists(dir / "still.png"));
@@ -98,19 +94,19 @@ TEST(CliBatch, AFrameAloneIsBitIdenticalToTheSameFrameInARange) {
     const auto dir = freshTempDir("batch_alone");
     const auto scene = writeScene(dir);
     ASSERT_EQ(
-        runPbrender("render --float " + q(scene) + " --frames 0-5 -o " + q(dir / "range_####.exr"))
+        runPbrender("render --float " + shellQuoted(scene) + " --frames 0-5 -o " + shellQuoted(dir / "range_####.exr"))
             .exitCode,
         0);
     for (int f : {4, 1}) {
-        ASSERT_EQ(runPbrender("render --float " + q(scene) + " --frame " + std::to_string(f) +
-                              " -o " + q(dir / "alone_####.exr"))
+        ASSERT_EQ(runPbrender("render --float " + shellQuoted(scene) + " --frame " + std::to_string(f) +
+                              " -o " + shellQuoted(dir / "alone_####.exr"))
                       .exitCode,
                   0);
         EXPECT_TRUE(samePixels(frameName(dir, "alone", f), frameName(dir, "range", f)))
             << "frame " << f;
     }
     ASSERT_EQ(
-        runPbrender("render --float " + q(scene) + " --frames 1-5:2 -o " + q(dir / "step_####.exr"))
+        runPbrender("render --float " + shellQuoted(scene) + " --frames 1-5:2 -o " + shellQuoted(dir / "step_####.exr"))
             .exitCode,
         0);
     EXPECT_FALSE(fs::exists(frameName(dir, "step", 2)));
@@ -120,16 +116,16 @@ TEST(CliBatch, AFrameAloneIsBitIdenticalToTheSameFrameInARange) {
 TEST(CliBatch, ShardsReassembleExactlyTheSingleProcessFrames) {
     const auto dir = freshTempDir("batch_shards");
     const auto scene = writeScene(dir);
-    ASSERT_EQ(runPbrender("render --float " + q(scene) + " -o " + q(dir / "one_####.exr")).exitCode,
+    ASSERT_EQ(runPbrender("render --float " + shellQuoted(scene) + " -o " + shellQuoted(dir / "one_####.exr")).exitCode,
               0);
     for (int i = 1; i <= 4; ++i)  // 6 frames over 4 shards: sizes 1, 2, 1, 2
-        ASSERT_EQ(runPbrender("render --float " + q(scene) + " --shard " + std::to_string(i) +
-                              "/4 -o " + q(dir / "sh_####.exr"))
+        ASSERT_EQ(runPbrender("render --float " + shellQuoted(scene) + " --shard " + std::to_string(i) +
+                              "/4 -o " + shellQuoted(dir / "sh_####.exr"))
                       .exitCode,
                   0);
     for (int f = 0; f < 6; ++f)
         EXPECT_TRUE(samePixels(frameName(dir, "sh", f), frameName(dir, "one", f))) << f;
-    EXPECT_EQ(runPbrender("render --float " + q(scene) + " --shard 5/4 -o " + q(dir / "x_####.exr"))
+    EXPECT_EQ(runPbrender("render --float " + shellQuoted(scene) + " --shard 5/4 -o " + shellQuoted(dir / "x_####.exr"))
                   .exitCode,
               2);
 }
@@ -139,10 +135,10 @@ TEST(CliBatch, ParallelShardsWithGnuParallel) {
         GTEST_SKIP() << "GNU parallel is not installed (tools/debian-packages.txt)";
     const auto dir = freshTempDir("batch_parallel");
     const auto scene = writeScene(dir);
-    ASSERT_EQ(runPbrender("render --float " + q(scene) + " -o " + q(dir / "one_####.exr")).exitCode,
+    ASSERT_EQ(runPbrender("render --float " + shellQuoted(scene) + " -o " + shellQuoted(dir / "one_####.exr")).exitCode,
               0);
     const std::string cmd =
-        "cd " + q(dir) +
+        "cd " + shellQuoted(dir) +
         " && XDG_CACHE_HOME='" PBR_BINARY_DIR
         "/test-cache' parallel --halt now,fail=1 -j3 '" PBRENDER_EXE
         "' -q render --float anim.json --shard {}/3 -o 'par_####.exr' ::: 1 2 3";
@@ -158,14 +154,14 @@ TEST(CliBatch, ParallelShardsWithGnuParallel) {
 TEST(CliBatch, SkipExistingResumesOnlyMissingFrames) {
     const auto dir = freshTempDir("batch_resume");
     const auto scene = writeScene(dir);
-    ASSERT_EQ(runPbrender("render " + q(scene) + " -o " + q(dir / "r_####.exr")).exitCode, 0);
+    ASSERT_EQ(runPbrender("render " + shellQuoted(scene) + " -o " + shellQuoted(dir / "r_####.exr")).exitCode, 0);
     fs::copy_file(frameName(dir, "r", 2), dir / "frame2.exr");
     fs::remove(frameName(dir, "r", 2));
     fs::remove(frameName(dir, "r", 5));
     const auto kept = fs::last_write_time(frameName(dir, "r", 3));
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
     const RunResult r =
-        runPbrender("render " + q(scene) + " --skip-existing -o " + q(dir / "r_####.exr"));
+        runPbrender("render " + shellQuoted(scene) + " --skip-existing -o " + shellQuoted(dir / "r_####.exr"));
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_TRUE(contains(r.err, "4 skipped")) << r.err;
     EXPECT_TRUE(samePixels(frameName(dir, "r", 2), dir / "frame2.exr"));
@@ -179,20 +175,20 @@ TEST(CliBatch, SeveralScenesShareOneCallWithTheirOwnOutputs) {
     const auto a = writeScene(dir, "a.json");
     const auto b = writeScene(dir, "b.json", R"({"version": 1, "models": [{"builtin": "sphere"}],
         "render": {"width": 32, "height": 32, "msaa": 1, "ibl": "off"}})");
-    const RunResult r = runPbrender("render " + q(a) + " " + q(b) + " -o " +
-                                    q(dir / "{scene}_####.exr") + " --stats " + q(dir / "s.json"));
+    const RunResult r = runPbrender("render " + shellQuoted(a) + " " + shellQuoted(b) + " -o " +
+                                    shellQuoted(dir / "{scene}_####.exr") + " --stats " + shellQuoted(dir / "s.json"));
     ASSERT_EQ(r.exitCode, 0) << r.err;
     for (int f = 0; f < 6; ++f) EXPECT_TRUE(fs::exists(frameName(dir, "a", f))) << f;
     EXPECT_TRUE(fs::exists(dir / "b_0000.exr"));
     // The same frame as a call of its own: sharing the device and uploads changes no pixel.
-    ASSERT_EQ(runPbrender("render " + q(b) + " -o " + q(dir / "alone.exr")).exitCode, 0);
+    ASSERT_EQ(runPbrender("render " + shellQuoted(b) + " -o " + shellQuoted(dir / "alone.exr")).exitCode, 0);
     EXPECT_TRUE(samePixels(dir / "alone.exr", dir / "b_0000.exr"));
     const std::string stats = readFile(dir / "s.json");
     EXPECT_TRUE(contains(stats, "\"frames\"")) << stats;
     EXPECT_TRUE(contains(stats, "\"perFrameMedianMs\"")) << stats;
     EXPECT_TRUE(contains(stats, "\"wait\"")) << stats;
     const RunResult clash =
-        runPbrender("render " + q(a) + " " + q(b) + " -o " + q(dir / "same_####.exr"));
+        runPbrender("render " + shellQuoted(a) + " " + shellQuoted(b) + " -o " + shellQuoted(dir / "same_####.exr"));
     EXPECT_EQ(clash.exitCode, 2);
     EXPECT_TRUE(contains(clash.err, "{scene}")) << clash.err;
 }
@@ -202,7 +198,7 @@ TEST(CliBatch, BadTrackIsBadInputWithItsPointer) {
     const auto scene =
         writeScene(dir, "bad.json", R"({"version": 1, "models": [{"builtin": "sphere"}],
         "animation": {"frames": 3, "tracks": [{"path": "camera.fov", "keys": [[0, 40], [2, 400]]}]}})");
-    const RunResult r = runPbrender("render " + q(scene) + " -o " + q(dir / "f_#.png"));
+    const RunResult r = runPbrender("render " + shellQuoted(scene) + " -o " + shellQuoted(dir / "f_#.png"));
     EXPECT_EQ(r.exitCode, 2);
     EXPECT_TRUE(contains(r.err, "bad.json:/animation/tracks/0/keys/1")) << r.err;
     EXPECT_FALSE(fs::exists(dir / "f_0.png"));
@@ -213,8 +209,8 @@ TEST(CliBatch, VideoHasEveryFrame) {
         GTEST_SKIP() << "ffmpeg is not installed (tools/debian-packages.txt)";
     const auto dir = freshTempDir("batch_video");
     const auto scene = writeScene(dir);
-    const RunResult r = runPbrender("render " + q(scene) + " -o " + q(dir / "v_####.png") +
-                                    " --video " + q(dir / "v.mp4"));
+    const RunResult r = runPbrender("render " + shellQuoted(scene) + " -o " + shellQuoted(dir / "v_####.png") +
+                                    " --video " + shellQuoted(dir / "v.mp4"));
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const RunResult probe =
         runPbrender("--version");  // keeps runPbrender's temp naming; ffprobe below
@@ -222,13 +218,13 @@ TEST(CliBatch, VideoHasEveryFrame) {
     const std::string cmd =
         "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
         "stream=nb_read_frames,codec_name,pix_fmt,r_frame_rate -of csv=p=0 " +
-        q(dir / "v.mp4") + " > " + q(dir / "probe.txt");
+        shellQuoted(dir / "v.mp4") + " > " + shellQuoted(dir / "probe.txt");
     ASSERT_EQ(std::system(cmd.c_str()), 0);
     EXPECT_EQ(readFile(dir / "probe.txt"), "h264,yuv420p,12/1,6\n");
     // Resuming with every frame present still makes the whole video, from the files.
     fs::remove(dir / "v.mp4");
-    ASSERT_EQ(runPbrender("render " + q(scene) + " --skip-existing -o " + q(dir / "v_####.png") +
-                          " --video " + q(dir / "v.mp4"))
+    ASSERT_EQ(runPbrender("render " + shellQuoted(scene) + " --skip-existing -o " + shellQuoted(dir / "v_####.png") +
+                          " --video " + shellQuoted(dir / "v.mp4"))
                   .exitCode,
               0);
     ASSERT_EQ(std::system(cmd.c_str()), 0);
@@ -237,8 +233,8 @@ TEST(CliBatch, VideoHasEveryFrame) {
 
 TEST(CliBatch, VideoWithoutFfmpegIsAClearError) {
     const auto dir = freshTempDir("batch_noffmpeg");
-    const RunResult r = runPbrender("render " + q(writeScene(dir)) + " -o " +
-                                        q(dir / "v_####.png") + " --video " + q(dir / "v.mp4"),
+    const RunResult r = runPbrender("render " + shellQuoted(writeScene(dir)) + " -o " +
+                                        shellQuoted(dir / "v_####.png") + " --video " + shellQuoted(dir / "v.mp4"),
                                     "PATH=/nonexistent PBRENDER_FFMPEG=");
     EXPECT_EQ(r.exitCode, 2);
     EXPECT_TRUE(contains(r.err, "ffmpeg")) << r.err;
@@ -292,9 +288,9 @@ TEST(CliBatch, AFailedBatchNamesTheFramesItWrote) {
     const auto scenePath = writeScene(dir, "long.json", scene.c_str());
     const fs::path ffmpeg = writeText(dir / "ffmpeg-gives-up.sh", "#!/bin/sh\nhead -c 10000 >/dev/null\nexit 1\n");
     fs::permissions(ffmpeg, fs::perms::owner_all);
-    const RunResult r = runPbrender("render " + q(scenePath) + " -o " + q(dir / "f_####.png") + " --video " +
-                                        q(dir / "v.mp4"),
-                                    "PBRENDER_FFMPEG=" + q(ffmpeg));
+    const RunResult r = runPbrender("render " + shellQuoted(scenePath) + " -o " + shellQuoted(dir / "f_####.png") + " --video " +
+                                        shellQuoted(dir / "v.mp4"),
+                                    "PBRENDER_FFMPEG=" + shellQuoted(ffmpeg));
     EXPECT_EQ(r.exitCode, 1) << r.err;
     const size_t at = r.err.find("long.json: the batch stopped after writing ");
     ASSERT_NE(at, std::string::npos) << r.err;

@@ -15,10 +15,6 @@ using nlohmann::json;
 
 namespace {
 
-std::string quoted(const fs::path& p) {
-    return "'" + p.string() + "'";
-}
-
 json dump(const std::string& args) {
     const RunResult r = runPbrender("render " + args + " --dump-scene");
     EXPECT_EQ(r.exitCode, 0) << r.err;
@@ -55,7 +51,7 @@ constexpr const char* kGltfWithCamera = R"({
 
 TEST(CliDumpScene, AutomaticCameraAndOutputsAreWrittenAndRenderTheSame) {
     const auto dir = freshTempDir("dumpauto");
-    const json d = dump("--width 24 --height 24 -o " + quoted(dir / "x.exr") + " -o rel.png");
+    const json d = dump("--width 24 --height 24 -o " + shellQuoted(dir / "x.exr") + " -o rel.png");
     ASSERT_TRUE(d["camera"].contains("position")) << d["camera"];
     ASSERT_TRUE(d["camera"].contains("target"));
     EXPECT_EQ(d["camera"]["fov"], 45.0);
@@ -66,10 +62,10 @@ TEST(CliDumpScene, AutomaticCameraAndOutputsAreWrittenAndRenderTheSame) {
     std::ofstream(dir / "dumped.json") << d.dump(2);
     const std::string common = " --msaa 1 --ibl off -o ";
     ASSERT_EQ(
-        runPbrender("render --width 24 --height 24" + common + quoted(dir / "auto.exr")).exitCode,
+        runPbrender("render --width 24 --height 24" + common + shellQuoted(dir / "auto.exr")).exitCode,
         0);
     ASSERT_EQ(
-        runPbrender("render " + quoted(dir / "dumped.json") + common + quoted(dir / "dumped.exr"))
+        runPbrender("render " + shellQuoted(dir / "dumped.json") + common + shellQuoted(dir / "dumped.exr"))
             .exitCode,
         0);
     EXPECT_LE(maxDifference(dir / "auto.exr", dir / "dumped.exr"), 1e-3f);
@@ -111,18 +107,18 @@ TEST(CliDumpScene, GltfCameraBecomesItsLookAt) {
     std::ofstream(dir / "scene.json")
         << R"({"version": 1, "models": [{"path": "cam.gltf"}], "camera": {"gltf": 0},
         "environment": {"type": "uniform", "color": [0.2, 0.3, 0.4]}, "render": {"width": 24, "height": 24, "msaa": 1}})";
-    const json c = dump(quoted(dir / "scene.json"))["camera"];
+    const json c = dump(shellQuoted(dir / "scene.json"))["camera"];
     EXPECT_EQ(c["position"], json::array({0.5, 0.0, 3.0})) << c;
     EXPECT_EQ(c["target"], json::array({0.5, 0.0, 0.0})) << "the triangle's depth along -Z";
     EXPECT_NEAR(c["fov"].get<double>(), 0.8 * 180 / 3.14159265358979, 1e-4);
     EXPECT_NEAR(c["near"].get<double>(), 0.5, 1e-6);
     EXPECT_NEAR(c["far"].get<double>(), 20.0, 1e-6);
-    json d = dump(quoted(dir / "scene.json"));
+    json d = dump(shellQuoted(dir / "scene.json"));
     std::ofstream(dir / "dumped.json") << d.dump(2);
-    ASSERT_EQ(runPbrender("render " + quoted(dir / "scene.json") + " -o " + quoted(dir / "a.exr"))
+    ASSERT_EQ(runPbrender("render " + shellQuoted(dir / "scene.json") + " -o " + shellQuoted(dir / "a.exr"))
                   .exitCode,
               0);
-    ASSERT_EQ(runPbrender("render " + quoted(dir / "dumped.json") + " -o " + quoted(dir / "b.exr"))
+    ASSERT_EQ(runPbrender("render " + shellQuoted(dir / "dumped.json") + " -o " + shellQuoted(dir / "b.exr"))
                   .exitCode,
               0);
     EXPECT_LE(maxDifference(dir / "a.exr", dir / "b.exr"), 1e-3f);
@@ -136,13 +132,13 @@ TEST(CliDumpScene, OrbitOfTheAutomaticCameraIsKept) {
     std::ofstream(dir / "orbit.json") << R"({"version": 1,
       "models": [{"builtin": "sphere"}, {"builtin": "sphere", "transform": {"translation": [1.5, 0, 0]}}],
       "camera": {"orbit": 70}, "render": {"width": 16, "height": 16, "msaa": 1, "ibl": "off"}})";
-    const json d = dump(quoted(dir / "orbit.json"));
+    const json d = dump(shellQuoted(dir / "orbit.json"));
     EXPECT_EQ(d["camera"]["orbit"], 70.0) << d["camera"];
     ASSERT_TRUE(d["camera"].contains("position")) << d["camera"];
     std::ofstream(dir / "dumped.json") << d.dump(2);
     for (const char* name : {"orbit", "dumped"})
-        ASSERT_EQ(runPbrender("render " + quoted(dir / (name + std::string(".json"))) + " -o " +
-                              quoted(dir / (name + std::string(".exr"))))
+        ASSERT_EQ(runPbrender("render " + shellQuoted(dir / (name + std::string(".json"))) + " -o " +
+                              shellQuoted(dir / (name + std::string(".exr"))))
                       .exitCode,
                   0);
     EXPECT_LE(maxDifference(dir / "orbit.exr", dir / "dumped.exr"), 1e-3f)

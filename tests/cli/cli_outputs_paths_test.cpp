@@ -13,10 +13,6 @@ namespace {
 
 const std::string kSmall = "render --width 16 --height 16 --msaa 1 ";
 
-std::string quoted(const fs::path& p) {
-    return "'" + p.string() + "'";
-}
-
 std::string metadata(const fs::path& image, const std::string& key) {
     auto in = OIIO::ImageInput::open(image.string());
     return in ? in->spec().get_string_attribute(key) : "";
@@ -40,7 +36,7 @@ fs::path writeFile(const fs::path& path, const std::string& text) {
 TEST(CliOutputPaths, MissingOutputFoldersAreCreated) {
     const auto dir = freshTempDir("mkdirs");
     const fs::path png = dir / "a" / "b" / "c.png", stats = dir / "s" / "stats.json";
-    const RunResult r = runPbrender(kSmall + "-o " + quoted(png) + " --stats " + quoted(stats));
+    const RunResult r = runPbrender(kSmall + "-o " + shellQuoted(png) + " --stats " + shellQuoted(stats));
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_TRUE(fs::is_regular_file(png));
     EXPECT_TRUE(fs::is_regular_file(stats));
@@ -50,16 +46,16 @@ TEST(CliOutputPaths, ParentThatIsAFileIsNamedAndNothingIsWritten) {
     const auto dir = freshTempDir("parentfile");
     std::ofstream(dir / "out") << "a file";
     for (const char* bad : {"out/a.exr", "out/sub/a.exr"}) {
-        const RunResult r = runPbrender(kSmall + "-o " + quoted(dir / "good" / "a.png") + " -o " +
-                                        quoted(dir / bad));
+        const RunResult r = runPbrender(kSmall + "-o " + shellQuoted(dir / "good" / "a.png") + " -o " +
+                                        shellQuoted(dir / bad));
         EXPECT_EQ(r.exitCode, 2) << r.err;
         EXPECT_TRUE(contains(r.err, "'" + (dir / "out").string() + "' is a file, not a folder"))
             << r.err;
         EXPECT_FALSE(contains(r.err, "does not exist")) << r.err;
         EXPECT_FALSE(fs::exists(dir / "good")) << "every output is checked before rendering";
     }
-    const RunResult stats = runPbrender(kSmall + "-o " + quoted(dir / "a.png") + " --stats " +
-                                        quoted(dir / "out" / "s.json"));
+    const RunResult stats = runPbrender(kSmall + "-o " + shellQuoted(dir / "a.png") + " --stats " +
+                                        shellQuoted(dir / "out" / "s.json"));
     EXPECT_EQ(stats.exitCode, 2);
     EXPECT_FALSE(fs::exists(dir / "a.png"));
 }
@@ -67,18 +63,18 @@ TEST(CliOutputPaths, ParentThatIsAFileIsNamedAndNothingIsWritten) {
 TEST(CliOutputPaths, ExposureAndTonemapWithOnlyExrOutputsWarn) {
     const auto dir = freshTempDir("exrwarn");
     const RunResult exrOnly =
-        runPbrender(kSmall + "--exposure 1.5 --tonemap aces -o " + quoted(dir / "a.exr"));
+        runPbrender(kSmall + "--exposure 1.5 --tonemap aces -o " + shellQuoted(dir / "a.exr"));
     ASSERT_EQ(exrOnly.exitCode, 0) << exrOnly.err;
     EXPECT_TRUE(contains(
         exrOnly.err, "warning: --exposure 1.5, --tonemap aces have no effect: every output is EXR"))
         << exrOnly.err;
     const RunResult viaSet =
-        runPbrender(kSmall + "--set render.tonemap=none -o " + quoted(dir / "b.exr"));
+        runPbrender(kSmall + "--set render.tonemap=none -o " + shellQuoted(dir / "b.exr"));
     EXPECT_TRUE(contains(viaSet.err, "--set 1 'render.tonemap=none' has no effect")) << viaSet.err;
-    const RunResult withPng = runPbrender(kSmall + "--exposure 1.5 -o " + quoted(dir / "c.exr") +
-                                          " -o " + quoted(dir / "c.png"));
+    const RunResult withPng = runPbrender(kSmall + "--exposure 1.5 -o " + shellQuoted(dir / "c.exr") +
+                                          " -o " + shellQuoted(dir / "c.png"));
     EXPECT_FALSE(contains(withPng.err, "warning")) << withPng.err;
-    const RunResult none = runPbrender(kSmall + "-o " + quoted(dir / "d.exr"));
+    const RunResult none = runPbrender(kSmall + "-o " + shellQuoted(dir / "d.exr"));
     EXPECT_FALSE(contains(none.err, "warning")) << none.err;
 }
 
@@ -87,7 +83,7 @@ TEST(CliOutputPaths, MetadataReproducesTheImage) {
     const fs::path first = dir / "first.exr";
     const RunResult r = runPbrender(
         kSmall + "--set environment.type=sky --set 'camera.fov=30' --ibl off --aov normal -o " +
-            quoted(first),
+            shellQuoted(first),
         "");
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const std::string command = metadata(first, "pbrender:command");
@@ -102,7 +98,7 @@ TEST(CliOutputPaths, MetadataReproducesTheImage) {
     // Run the recorded command (with a new output): the same pixels.
     const fs::path second = dir / "second.exr";
     const RunResult again =
-        runPbrender(command.substr(std::string("pbrender ").size()) + " -o " + quoted(second));
+        runPbrender(command.substr(std::string("pbrender ").size()) + " -o " + shellQuoted(second));
     ASSERT_EQ(again.exitCode, 0) << again.err;
     EXPECT_EQ(pbr::readImage(first).pixels, pbr::readImage(second).pixels);
 }
@@ -130,8 +126,8 @@ TEST(CliOutputPaths, VersionNamesCommitAndBuildType) {
 
 TEST(CliOutputPaths, VerbosePrintsResolvedPathsAndTimings) {
     const auto dir = freshTempDir("verbose");
-    const RunResult quiet = runPbrender(kSmall + "-o " + quoted(dir / "a.png"));
-    const RunResult verbose = runPbrender("-v " + kSmall + "-o " + quoted(dir / "a.png"));
+    const RunResult quiet = runPbrender(kSmall + "-o " + shellQuoted(dir / "a.png"));
+    const RunResult verbose = runPbrender("-v " + kSmall + "-o " + shellQuoted(dir / "a.png"));
     ASSERT_EQ(verbose.exitCode, 0) << verbose.err;
     for (const std::string& line :
          {std::string("scene: built-in default scene"), std::string("(asset root)"),
@@ -144,15 +140,15 @@ TEST(CliOutputPaths, VerbosePrintsResolvedPathsAndTimings) {
     EXPECT_TRUE(verbose.out.empty());
     // -v after the subcommand works too.
     EXPECT_TRUE(
-        contains(runPbrender(kSmall + "-v -o " + quoted(dir / "b.png")).err, "model 0: builtin"));
+        contains(runPbrender(kSmall + "-v -o " + shellQuoted(dir / "b.png")).err, "model 0: builtin"));
 }
 
 TEST(CliOutputPaths, FramePatternFoldersAreCreated) {
     const auto dir = freshTempDir("patterndirs");
     const fs::path a = writeFile(dir / "a.json", animatedScene());
     const fs::path b = writeFile(dir / "b.json", animatedScene());
-    const RunResult r = runPbrender("render " + quoted(a) + " " + quoted(b) + " -o " +
-                                    quoted(dir / "x" / "{scene}" / "y" / "f_####.png"));
+    const RunResult r = runPbrender("render " + shellQuoted(a) + " " + shellQuoted(b) + " -o " +
+                                    shellQuoted(dir / "x" / "{scene}" / "y" / "f_####.png"));
     ASSERT_EQ(r.exitCode, 0) << r.err;
     for (const char* stem : {"a", "b"})
         for (const char* frame : {"0000", "0001", "0002"})
@@ -170,9 +166,9 @@ TEST(CliOutputPaths, PatternUnderAFileFailsBeforeAnyFrameOfAnySceneRenders) {
     const fs::path second =
         writeFile(dir / "second.json", animatedScene(dir / "out" / "2_####.png"));
     // Two outputs of one scene; two scenes whose second has the bad output.
-    for (const std::string& args : {quoted(anim) + " -o " + quoted(dir / "good" / "f_####.png") +
-                                        " -o " + quoted(dir / "out" / "f_####.exr"),
-                                    quoted(first) + " " + quoted(second)}) {
+    for (const std::string& args : {shellQuoted(anim) + " -o " + shellQuoted(dir / "good" / "f_####.png") +
+                                        " -o " + shellQuoted(dir / "out" / "f_####.exr"),
+                                    shellQuoted(first) + " " + shellQuoted(second)}) {
         const RunResult r = runPbrender("render " + args);
         EXPECT_EQ(r.exitCode, 2) << r.err;
         EXPECT_TRUE(contains(r.err, "'" + (dir / "out").string() + "' is a file, not a folder"))
@@ -185,8 +181,8 @@ TEST(CliOutputPaths, EachFrameRecordsTheCommandThatReproducesIt) {
     const auto dir = freshTempDir("frameprovenance");
     const fs::path scene = writeFile(dir / "anim.json", animatedScene());
     const RunResult r =
-        runPbrender("render " + quoted(scene) + " --set camera.fov=40 --width 12 -o " +
-                    quoted(dir / "f_####.exr"));
+        runPbrender("render " + shellQuoted(scene) + " --set camera.fov=40 --width 12 -o " +
+                    shellQuoted(dir / "f_####.exr"));
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const fs::path frame1 = dir / "f_0001.exr";
     EXPECT_EQ(metadata(frame1, "pbrender:frame"), "1");
@@ -195,7 +191,7 @@ TEST(CliOutputPaths, EachFrameRecordsTheCommandThatReproducesIt) {
     EXPECT_EQ(metadata(frame1, "pbrender:sets"), R"(["camera.fov=40","render.width=12"])");
     // The recorded command renders that frame alone: frame 1's pixels, not frame 0's.
     const RunResult again = runPbrender(command.substr(std::string("pbrender ").size()) + " -o " +
-                                        quoted(dir / "again.exr"));
+                                        shellQuoted(dir / "again.exr"));
     ASSERT_EQ(again.exitCode, 0) << again.err;
     const auto pixels = [&](const char* name) { return pbr::readImage(dir / name).pixels; };
     EXPECT_EQ(pixels("f_0001.exr"), pixels("again.exr"));

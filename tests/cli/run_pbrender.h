@@ -28,6 +28,9 @@ inline std::string pbrenderExe() {
 
 // `args` is appended to the executable path as shell words; `env` is prefixed (e.g. "A=1 ").
 // The IBL cache goes to the build folder, so tests never read entries left by older builds.
+// A path as one single-quoted shell word (test paths contain no quotes).
+inline std::string shellQuoted(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
+
 inline RunResult runPbrender(const std::string& args, const std::string& env = "") {
     static int counter = 0;
     const auto base = std::filesystem::temp_directory_path() /

@@ -17,7 +17,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path freshDir(const std::string& name) {
+fs::path freshInterruptDir(const std::string& name) {
     fs::path dir =
         fs::temp_directory_path() / ("pbr_interrupt_" + name + "_" + std::to_string(::getpid()));
     fs::remove_all(dir);
@@ -52,7 +52,7 @@ int interruptMidWrite(const fs::path& target, int signal) {
 }
 
 void expectInterruptedCleanly(int signal, int exitCode) {
-    const fs::path dir = freshDir(std::to_string(signal));
+    const fs::path dir = freshInterruptDir(std::to_string(signal));
     const int status = interruptMidWrite(dir / "frame.png", signal);
     ASSERT_TRUE(WIFEXITED(status)) << "killed by signal " << WTERMSIG(status);
     EXPECT_EQ(WEXITSTATUS(status), exitCode);
@@ -71,7 +71,7 @@ TEST(Interrupt, SighupMidWriteExits129AndLeavesNoTemporaryFile) {
 
 // An output renamed into place before the interruption stays.
 TEST(Interrupt, FinishedOutputsStay) {
-    const fs::path dir = freshDir("finished");
+    const fs::path dir = freshInterruptDir("finished");
     int ready[2];
     ASSERT_EQ(::pipe(ready), 0);
     const pid_t child = ::fork();
@@ -101,7 +101,7 @@ TEST(Interrupt, FinishedOutputsStay) {
 // A file-size limit (ulimit -f) is a write error that removes the temporary file, not a kill by
 // SIGXFSZ that leaves it behind.
 TEST(Interrupt, AFileSizeLimitIsAWriteErrorNotAKill) {
-    const fs::path dir = freshDir("xfsz");
+    const fs::path dir = freshInterruptDir("xfsz");
     const pid_t child = ::fork();
     if (child == 0) {
         pbr::installInterruptHandling();

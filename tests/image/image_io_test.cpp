@@ -10,7 +10,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path tempPath(const std::string& name) {
+fs::path imageTempPath(const std::string& name) {
     return fs::temp_directory_path() / ("pbr_image_" + std::to_string(::getpid()) + "_" + name);
 }
 
@@ -28,7 +28,7 @@ pbr::Image ramp() {
 }
 
 TEST(ImageIo, ExrStoresLinearValuesAndMetadata) {
-    const fs::path path = tempPath("a.exr");
+    const fs::path path = imageTempPath("a.exr");
     pbr::writeExr(path, ramp(), {{"pbrender:version", "test"}}, {.fullFloat = true});
     const pbr::Image back = pbr::readImage(path);
     ASSERT_EQ(back.width, 8);
@@ -43,7 +43,7 @@ TEST(ImageIo, ExrStoresLinearValuesAndMetadata) {
 }
 
 TEST(ImageIo, ExrDefaultsToHalf) {
-    const fs::path path = tempPath("h.exr");
+    const fs::path path = imageTempPath("h.exr");
     pbr::writeExr(path, ramp(), {});
     auto in = OIIO::ImageInput::open(path.string());
     ASSERT_TRUE(in);
@@ -54,7 +54,7 @@ TEST(ImageIo, ExrDefaultsToHalf) {
 }
 
 TEST(ImageIo, PngIsToneMappedSrgb) {
-    const fs::path path = tempPath("a.png");
+    const fs::path path = imageTempPath("a.png");
     pbr::Image img(1, 1);
     img.pixels = {0.2f, 2.0f, 0.0f, 1.0f};
     pbr::writePng(path, img, {}, {.exposureEV = 0.0f, .toneMapper = pbr::ToneMapper::None});

@@ -28,6 +28,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <mutex>
+#include <numbers>
 #include <string>
 #include <unistd.h>
 
@@ -43,7 +44,6 @@ namespace {
 namespace fs = std::filesystem;
 using namespace pbr::test;
 
-constexpr float kPi = 3.14159265358979f;
 constexpr int kFace = 128;
 constexpr float kMaxAngleDeg = 1.0f;
 
@@ -82,8 +82,8 @@ const Files& environmentFiles() {
         pbr::Image pano(4 * kFace, 2 * kFace);
         for (int y = 0; y < pano.height; ++y)
             for (int x = 0; x < pano.width; ++x) {
-                const float phi = ((x + 0.5f) / pano.width - 0.5f) * 2.0f * kPi;  // u = 0.5 + atan2(z, x)/2π
-                const float theta = (y + 0.5f) / pano.height * kPi;               // v = acos(y)/π
+                const float phi = ((x + 0.5f) / pano.width - 0.5f) * 2.0f * std::numbers::pi_v<float>;  // u = 0.5 + atan2(z, x)/2π
+                const float theta = (y + 0.5f) / pano.height * std::numbers::pi_v<float>;               // v = acos(y)/π
                 const glm::vec3 d(std::sin(theta) * std::cos(phi), std::cos(theta), std::sin(theta) * std::sin(phi));
                 const glm::vec3 c = encode(d);
                 float* p = pano.at(x, y);

@@ -38,8 +38,8 @@ std::optional<double> sphereNoV(const pbr::Scene& scene, const pbr::Image& image
 }
 
 TEST(SpecularAntiAliasing, WidensRoughnessByTheNormalsScreenSpaceVariance) {
-    constexpr float kRoughness = 0.1f;
-    pbr::Scene scene = sphereView(DebugView::AaRoughness, kRoughness);
+    constexpr float kAaRoughness = 0.1f;
+    pbr::Scene scene = sphereView(DebugView::AaRoughness, kAaRoughness);
     const pbr::Image on = render(scene);
     scene.render.specularAntiAliasing = false;
     const pbr::Image off = render(scene);
@@ -48,18 +48,18 @@ TEST(SpecularAntiAliasing, WidensRoughnessByTheNormalsScreenSpaceVariance) {
     for (int y = 0; y < off.height; ++y)
         for (int x = 0; x < off.width; ++x)
             if (pixel(off, x, y).a > 0.0f) {
-                ASSERT_NEAR(pixel(off, x, y).r, kRoughness, 1e-6f) << x << "," << y;
+                ASSERT_NEAR(pixel(off, x, y).r, kAaRoughness, 1e-6f) << x << "," << y;
             }
 
     // On, at the sphere's apex: the unit sphere's normal turns by one pixel's width in world
     // units per pixel, w = 2·d·tan(fov/2)/H at distance d = 3, so σ² = ¼(|∂n/∂x|² + |∂n/∂y|²) =
     // w²/2 and α² grows by 2σ² (Tokuyoshi & Kaplanyan 2019).
     const double w = 2.0 * 3.0 * std::tan(glm::radians(double(scene.camera.fovDeg)) / 2.0) / on.height;
-    const double alpha2 = std::pow(kRoughness, 4.0) + w * w;
+    const double alpha2 = std::pow(kAaRoughness, 4.0) + w * w;
     const double want = std::pow(alpha2, 0.25);
     const float got = centrePixel(on).r;
-    std::printf("[specular AA] apex roughness %.4f, expected %.4f (material %.2f)\n", got, want, kRoughness);
-    EXPECT_NEAR(got, want, 0.1 * (want - kRoughness));
+    std::printf("[specular AA] apex roughness %.4f, expected %.4f (material %.2f)\n", got, want, kAaRoughness);
+    EXPECT_NEAR(got, want, 0.1 * (want - kAaRoughness));
     // Towards the silhouette the normal turns faster per pixel: wider still.
     float rim = 0.0f;
     for (int x = 0; x < on.width / 2; ++x)

@@ -330,8 +330,8 @@ TEST_P(BadSceneTest, ReportsPointerAndReason) {
     EXPECT_THAT(msg, HasSubstr(c.phrase)) << c.json;
 }
 
-std::string caseName(const ::testing::TestParamInfo<BadScene>& p) { return p.param.name; }
-INSTANTIATE_TEST_SUITE_P(Scenes, BadSceneTest, ::testing::ValuesIn(kBadScenes), caseName);
+std::string badSceneName(const ::testing::TestParamInfo<BadScene>& p) { return p.param.name; }
+INSTANTIATE_TEST_SUITE_P(Scenes, BadSceneTest, ::testing::ValuesIn(kBadScenes), badSceneName);
 
 TEST(SceneErrors, TableIsLargeEnough) { EXPECT_GE(kBadScenes.size(), 30u); }
 

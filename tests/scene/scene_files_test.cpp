@@ -42,12 +42,12 @@ TEST_P(ExampleSceneTest, Parses) {
     }
 }
 
-std::string caseName(const ::testing::TestParamInfo<std::string>& p) {
+std::string exampleSceneName(const ::testing::TestParamInfo<std::string>& p) {
     std::string n = p.param;
     std::replace(n.begin(), n.end(), '-', '_');
     return n;
 }
-INSTANTIATE_TEST_SUITE_P(Scenes, ExampleSceneTest, ::testing::ValuesIn(exampleScenes()), caseName);
+INSTANTIATE_TEST_SUITE_P(Scenes, ExampleSceneTest, ::testing::ValuesIn(exampleScenes()), exampleSceneName);
 
 TEST(ExampleScenes, TheDocumentedOnesExist) {
     const auto names = exampleScenes();

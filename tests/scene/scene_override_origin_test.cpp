@@ -17,9 +17,9 @@ namespace fs = std::filesystem;
 
 class OverrideOrigin : public ::testing::Test {
   protected:
-    std::string errorOf(const std::string& json, std::vector<std::string> sets,
+    std::string errorOf(const std::string& sceneText, std::vector<std::string> sets,
                         std::vector<FlagOverride> flags = {}) {
-        file_ = test::writeFile(dir_.path / "scene.json", json);
+        file_ = test::writeFile(dir_.path / "scene.json", sceneText);
         SceneLoadOptions options;
         options.sets = std::move(sets);
         options.flags = std::move(flags);
