@@ -72,6 +72,17 @@ PBR_FN float filteredLod(float pdf, uint count, float faceSize, float mipCount) 
     return clamp(0.5f * log2(sampleSolidAngle / texelSolidAngle) + 1.0f, 0.0f, mipCount - 1.0f);
 }
 
+// Split-sum prefiltered cube: mip m of `levels` holds roughness 1 − √(1 − m/(levels − 1)), and a
+// roughness r is read at mip (levels − 1)·r(2 − r) (Filament's mapping). Its steps are finest at low
+// roughness, where the lobe changes fastest: with 6 levels they hold 0, 0.11, 0.23, 0.37, 0.55, 1
+// (a linear mapping's 0, 0.2, … read roughness 0.1 as half mirror, half 0.2).
+PBR_FN float prefilterLevelRoughness(float level, float levels) {
+    return levels > 1.0f ? 1.0f - sqrt(max(1.0f - level / (levels - 1.0f), 0.0f)) : 0.0f;
+}
+PBR_FN float prefilterLevelFor(float roughness, float levels) {
+    return (levels - 1.0f) * roughness * (2.0f - roughness);
+}
+
 PBR_END
 
 #endif

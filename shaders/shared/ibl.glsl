@@ -35,13 +35,13 @@ vec3 importanceSampledSpecular(samplerCube cube, vec3 n, vec3 v, vec3 f0, vec3 f
 }
 
 // Split-sum specular (Karis 2013): the prefiltered radiance for this roughness times the BRDF's
-// directional albedo F0·A + f90·B. Mip m of `levels` holds roughness m / (levels − 1) (see
-// src/render/ibl_precompute.h), so the lookup inverts exactly that mapping.
+// directional albedo F0·A + f90·B. The mip of each roughness is prefilterLevelFor's
+// (ggx_sampling.h), the inverse of the roughness prefilter.comp gave each mip.
 vec3 splitSumSpecular(samplerCube prefiltered, sampler2D lut, vec3 n, vec3 v, vec3 f0, vec3 f90, float roughness,
                       float levels, vec4 env) {
     float NoV = max(dot(n, v), kMinDot);
     vec3 r = 2.0 * dot(n, v) * n - v;
-    vec3 radiance = sampleEnvironment(prefiltered, r, roughness * (levels - 1.0), env);
+    vec3 radiance = sampleEnvironment(prefiltered, r, prefilterLevelFor(roughness, levels), env);
     vec2 ab = texture(lut, vec2(NoV, roughness)).rg;
     return radiance * (f0 * ab.x + f90 * ab.y);
 }

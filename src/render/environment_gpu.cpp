@@ -61,7 +61,7 @@ GpuEnvironment prepareEnvironment(gpu::Context& ctx, IblPrecompute& precompute, 
                            .prefilterSamples = request.splitSum ? request.prefilterSamples : 0,
                            .prefilterLevels = request.splitSum ? prefilterLevelsFor(faceSize) : 0,
                            .formatVersion = 1,
-                           .algorithm = "box-mips+sh9/ggx-fis-fibonacci-v2-copy0-x4"};
+                           .algorithm = "box-mips+sh9/ggx-fis-fibonacci-v2-copy0-x4-levels-r2mr"};
     const std::string key = cache ? iblCacheKey(request.desc, params) : std::string();
     if (cache) {
         if (std::optional<IblData> data = cache->load(key)) {

@@ -7,6 +7,7 @@
 #include "core/mip_levels.h"
 #include "gpu/pipeline.h"
 #include "prefilter.comp.spv.h"
+#include "shared/ggx_sampling.h"
 #include "shared/gpu_types.h"
 
 namespace pbr {
@@ -120,7 +121,7 @@ gpu::Image IblPrecompute::prefilter(gpu::Context& ctx, const gpu::Image& radianc
         cmd.bindPipeline(vk::PipelineBindPoint::eCompute, *prefilterPipeline_);
         for (uint32_t m = copyMirrorLevel ? 1 : 0; m < out.mipLevels; ++m) {
             const uint32_t mipSize = std::max(1u, size >> m);
-            const PushParams params{.roughness = out.mipLevels > 1 ? float(m) / float(out.mipLevels - 1) : 0.0f,
+            const PushParams params{.roughness = shader::prefilterLevelRoughness(float(m), float(out.mipLevels)),
                                     .sampleCount = uint32_t(prefilterSamplesForLevel(samples, int(m))),
                                     .sourceFaceSize = float(radiance.extent.width),
                                     .sourceMipCount = float(radiance.mipLevels),

@@ -116,7 +116,8 @@ TEST(IblPrefilter, LevelsHoldTheirRoughnessOnALinearEnvironment) {
     const Cubemap out = prefilterOnDevice(source, 64);
     const float tolerance = 0.01f + 0.03f * glm::length(b);
     for (int level = 0; level < out.mipCount; ++level) {
-        const double roughness = out.mipCount > 1 ? double(level) / (out.mipCount - 1) : 0.0;
+        // docs/shading.md: mip m of L holds roughness 1 − √(1 − m/(L − 1)).
+        const double roughness = out.mipCount > 1 ? 1.0 - std::sqrt(1.0 - double(level) / (out.mipCount - 1)) : 0.0;
         const double scale = reference::prefilterLinearScale(roughness);
         const int s = cubeLevelSize(out, level);
         float worst = 0.0f;
@@ -157,7 +158,7 @@ const std::filesystem::path& linearPanorama(float c, glm::vec3 b) {
     if (path.empty()) {
         const auto dir = std::filesystem::path(::testing::TempDir()) / ("pbrender_prefilter_" + std::to_string(getpid()));
         std::filesystem::create_directories(dir);
-        Image pano(256, 128);
+        Image pano(512, 256);
         for (int y = 0; y < pano.height; ++y)
             for (int x = 0; x < pano.width; ++x) {
                 const double phi = ((x + 0.5) / pano.width - 0.5) * 2.0 * reference::kPi;  // docs/environments.md
@@ -192,10 +193,12 @@ TEST(IblPrefilter, SplitSumLookupReadsTheLevelOfItsRoughness) {
         const Image image = test::render(scene);
         const CameraMatrices cam = test::cameraOf(scene, image.width, image.height);
 
-        const int levels = prefilterLevelsFor(64);  // the panorama's cube: 256 / 4
-        const double lod = roughness * (levels - 1), frac = lod - std::floor(lod);
-        const double s0 = reference::prefilterLinearScale(std::floor(lod) / (levels - 1));
-        const double s1 = reference::prefilterLinearScale(std::min(std::floor(lod) + 1, double(levels - 1)) / (levels - 1));
+        // docs/shading.md: mip m of L holds roughness 1 − √(1 − m/(L − 1)); r is read at mip (L − 1)·r(2 − r).
+        const int levels = prefilterLevelsFor(128);  // the panorama's cube: 512 / 4
+        const auto levelRoughness = [&](double level) { return 1.0 - std::sqrt(1.0 - level / (levels - 1)); };
+        const double lod = (levels - 1) * roughness * (2.0 - roughness), frac = lod - std::floor(lod);
+        const double s0 = reference::prefilterLinearScale(levelRoughness(std::floor(lod)));
+        const double s1 = reference::prefilterLinearScale(levelRoughness(std::min(std::floor(lod) + 1, double(levels - 1))));
         const double scale = s0 + frac * (s1 - s0);
         double worst = 0.0;
         int checked = 0, bad = 0;
