@@ -12,6 +12,7 @@ layout(location = 2) in vec4 inTangent;
 layout(location = 3) in vec2 inUv0;
 layout(location = 4) in vec2 inUv1;
 layout(location = 5) in vec4 inColor;
+layout(location = 6) flat in vec2 inFacing;  // x facing sign (skinned mirroring), y 1: cull here
 
 layout(set = 0, binding = kBindingFrameUniforms) uniform Frame { FrameUniforms frame; };
 layout(set = 0, binding = kBindingEnvironment) uniform samplerCube environmentMap;
@@ -79,6 +80,8 @@ vec3 anisotropicBentNormal(vec3 n, vec3 v, vec3 t, vec3 b, float anisotropy, flo
 vec4 brdfTable(float NoV, float roughness) { return texture(brdfLut, vec2(NoV, roughness)); }
 
 void main() {
+    // A single-sided back face of a draw the pipeline does not cull (mirroring skin joints).
+    if (inFacing.y != 0.0 && !frontFacing() && material.alpha.z == 0.0) discard;
     Surface s = readSurface();
     int alphaMode = int(material.alpha.y);
     if (alphaMode == kAlphaMask && s.alpha < material.alpha.x) discard;
@@ -213,6 +216,8 @@ void main() {
     }
     vec3 ambient = frame.shading.x * s.baseColor * s.occlusion * basePasses;
     vec3 emissive = s.emissive;
+    // Points and lines without normals (layers.y 2): base colour + emissive, as glTF recommends.
+    vec3 unlitColor = material.layers.y > 1.5 ? s.baseColor + s.emissive : s.baseColor;
     if (s.unlit) {  // KHR_materials_unlit: the base colour is the result; nothing else applies
         directDiffuse = directSpecular = directSheen = directCoat = vec3(0.0);
         iblDiffuse = iblSpecular = iblSheen = iblCoat = ambient = emissive = vec3(0.0);
@@ -251,7 +256,7 @@ void main() {
             color = vec3(clamp((dist - frame.depthRange.x) / (frame.depthRange.y - frame.depthRange.x), 0.0, 1.0));
             break;
         }
-        default: color = s.unlit ? s.baseColor : direct + ibl + ambient + emissive; break;
+        default: color = s.unlit ? unlitColor : direct + ibl + ambient + emissive; break;
     }
     // Premultiplied alpha, so blending is "over" and the EXR stores associated alpha.
     outColor = vec4(color * alpha, alpha);

@@ -22,6 +22,7 @@ layout(location = 2) out vec4 outTangent;
 layout(location = 3) out vec2 outUv0;
 layout(location = 4) out vec2 outUv1;
 layout(location = 5) out vec4 outColor;
+layout(location = 6) flat out vec2 outFacing;  // x facing sign, y 1: cull in the fragment shader
 
 void main() {
     vec4 world = draw.model * vec4(inPosition, 1.0);
@@ -32,5 +33,7 @@ void main() {
     outUv0 = inUv0;
     outUv1 = inUv1;
     outColor = inColor;
+    outFacing = vec2(1.0, 0.0);  // rigid: the pipeline's front face already accounts for mirroring
     gl_Position = frame.viewProj * world;
+    gl_PointSize = 1.0;  // POINTS are 1 px (glTF's recommendation); undefined unless written
 }

@@ -40,18 +40,26 @@ mat4 jointMatrix(uint j) {
     return mat4(pose[base], pose[base + 1u], pose[base + 2u], pose[base + 3u]);
 }
 
-// Σ w_i J[j_i] over the vertex's influences; the identity when the draw is not skinned.
+// Σ w_i J[j_i] over the vertex's influences (the loader made the weights sum to 1); the identity
+// when the draw is not skinned or the vertex's weights are all 0 (its rest position).
 mat4 skinMatrix(uint v) {
     const uvec4 info = poseInfo();
     if (info.x == 0u || info.w == 0u) return mat4(1.0);
     const Influences inf = influences[v];
     mat4 m = mat4(0.0);
+    bool weighted = false;
     for (int c = 0; c < 4; ++c)
-        if (inf.weights0[c] != 0.0) m += inf.weights0[c] * jointMatrix(inf.joints0[c]);
+        if (inf.weights0[c] != 0.0) {
+            m += inf.weights0[c] * jointMatrix(inf.joints0[c]);
+            weighted = true;
+        }
     if (info.w > 1u)
         for (int c = 0; c < 4; ++c)
-            if (inf.weights1[c] != 0.0) m += inf.weights1[c] * jointMatrix(inf.joints1[c]);
-    return m;
+            if (inf.weights1[c] != 0.0) {
+                m += inf.weights1[c] * jointMatrix(inf.joints1[c]);
+                weighted = true;
+            }
+    return weighted ? m : mat4(1.0);
 }
 
 #endif

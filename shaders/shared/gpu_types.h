@@ -94,7 +94,7 @@ struct MaterialUniforms {
     ivec4 texCoordA;      // UV set of base colour, metallic-roughness, normal, occlusion
     ivec4 texCoordB;      // x UV set of emissive, y bit mask of present textures, z has tangents
     vec4 specular;        // KHR_materials_specular: rgb colour factor, w factor
-    vec4 layers;          // x IOR, y unlit (1), z clearcoat factor, w clearcoat roughness
+    vec4 layers;          // x IOR, y unlit (1; 2: + emissive), z/w clearcoat factor/roughness
     vec4 sheen;           // rgb sheen colour factor, w sheen roughness
     ivec4 texCoordC;      // UV set of clearcoat, clearcoat roughness, clearcoat normal, sheen colour
     ivec4 texCoordD;      // UV set of sheen roughness, specular, specular colour, anisotropy

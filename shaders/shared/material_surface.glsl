@@ -1,6 +1,7 @@
 // Reads a material at a fragment: factors × textures, the shading frames (normal map, and the
 // clearcoat's own normal map) and the KHR_materials_* layer parameters. GLSL only. The including
-// shader declares `material` (MaterialUniforms), `textures[]`, the vertex inputs and `brdfLut`.
+// shader declares `material` (MaterialUniforms), `textures[]`, the vertex inputs (with `inFacing`)
+// and `brdfLut`.
 #ifndef PBR_MATERIAL_SURFACE_GLSL
 #define PBR_MATERIAL_SURFACE_GLSL
 
@@ -92,6 +93,10 @@ void readAnisotropy(inout Surface s, bool hasFrame, mat3 tangentFrame) {
     s.anisotropicB = cross(s.n, s.anisotropicT);
 }
 
+// Whether the fragment shows the primitive's front: gl_FrontFacing, flipped where a skin's joint
+// matrices mirror the triangle (its screen-space winding is then reversed).
+bool frontFacing() { return gl_FrontFacing == (inFacing.x > 0.0); }
+
 Surface readSurface() {
     Surface s;
     vec4 base = material.baseColorFactor * inColor;
@@ -119,7 +124,7 @@ Surface readSurface() {
     vec3 b = cross(n, s.tangent) * (inTangent.w < 0.0 ? -1.0 : 1.0);
     // A back face of a double-sided material is the same sheet seen from behind: its surface
     // normals are the negated front ones, so the whole tangent frame flips (not only n).
-    if (!gl_FrontFacing) {
+    if (!frontFacing()) {
         n = -n;
         s.tangent = -s.tangent;
         b = -b;

@@ -103,9 +103,10 @@ FrameEvaluator::FrameEvaluator(const LoadedScene& rest) : base_(rest.scene) {
             duration = std::max(duration, clip->duration);
         }
     }
-    frameCount_ = a.frames          ? *a.frames
-                  : !a.gltf.empty() ? int(std::floor(duration * fps_ + 1e-3f)) + 1
-                                    : 1;
+    sequenceFrames_ = a.frames          ? *a.frames
+                      : !a.gltf.empty() ? int(std::floor(duration * fps_ + 1e-3f)) + 1
+                                        : 1;
+    frameCount_ = a.time ? 1 : sequenceFrames_;
 
     // Framing: the rest pose, and each frame of the clips (cheap: CPU matrices on node bounds;
     // skinned and morphed meshes are deformed on the CPU for their bounds, assets/deform.h).
@@ -142,7 +143,7 @@ FrameEvaluator::FrameEvaluator(const LoadedScene& rest) : base_(rest.scene) {
             p.model.skins = placed.model.skins;
             probe.models.push_back(std::move(p));
         }
-        for (int f = 0; f < frameCount_; ++f) {
+        for (int f = 0; f < sequenceFrames_; ++f) {  // a still frames as its sequence does
             for (size_t i = 0; i < probe.models.size(); ++i)
                 if (!rest_[i].clips.empty())
                     poseModel(probe.models[i], rest_[i], *models_[i], float(f) / fps_);
@@ -152,6 +153,14 @@ FrameEvaluator::FrameEvaluator(const LoadedScene& rest) : base_(rest.scene) {
     if (framing_.lo.x > framing_.hi.x) framing_ = {};
 }
 
+float FrameEvaluator::framePosition(int frame) const {
+    return base_.animation.time ? *base_.animation.time * fps_ : float(frame);
+}
+
+float FrameEvaluator::clipTime(int frame) const {
+    return base_.animation.time ? *base_.animation.time : float(frame) / fps_;
+}
+
 Scene FrameEvaluator::sceneAt(int frame) const {
     const AnimationDesc& a = base_.animation;
     Scene scene = base_;
@@ -159,8 +168,8 @@ Scene FrameEvaluator::sceneAt(int frame) const {
         nlohmann::json doc = *a.document;
         for (const TrackDesc& track : a.tracks)
             applySetOverride(
-                doc,
-                track.path + "=" + trackValueJson(track, sampleTrack(track, float(frame))).dump());
+                doc, track.path + "=" +
+                         trackValueJson(track, sampleTrack(track, framePosition(frame))).dump());
         SceneLoadOptions options;
         options.searchPaths = a.searchPaths;
         try {
@@ -175,8 +184,8 @@ Scene FrameEvaluator::sceneAt(int frame) const {
         scene.animation = a;
         checkSameStructure(base_, scene, frame);
     }
-    if (a.turntable && frameCount_ > 0) {
-        const float angle = a.turntable->degrees * float(frame) / float(frameCount_);
+    if (a.turntable && sequenceFrames_ > 0) {
+        const float angle = a.turntable->degrees * framePosition(frame) / float(sequenceFrames_);
         if (a.turntable->subject == TurntableSubject::Camera) scene.camera.orbitDeg += angle;
         if (a.turntable->subject == TurntableSubject::Environment)
             scene.environment.rotationDeg += angle;
@@ -200,7 +209,8 @@ void FrameEvaluator::apply(LoadedScene& loaded, int frame) const {
     loaded.framing = framing_;
     const AnimationDesc& a = base_.animation;
     const bool spin = a.turntable && a.turntable->subject == TurntableSubject::Models;
-    const float spinDeg = spin ? a.turntable->degrees * float(frame) / float(frameCount_) : 0.0f;
+    const float spinDeg =
+        spin ? a.turntable->degrees * framePosition(frame) / float(sequenceFrames_) : 0.0f;
     const glm::vec3 centre = (framing_.lo + framing_.hi) * 0.5f;
     const glm::mat4 spinMatrix =
         glm::translate(glm::mat4(1.0f), centre) *
@@ -213,7 +223,7 @@ void FrameEvaluator::apply(LoadedScene& loaded, int frame) const {
         if (spin) placed.transform = spinMatrix * placed.transform;
         placed.model.materials = rest_[i].materials;
         applyMaterialFactors(placed.model, desc.materials, loaded.scene.sourceFile);
-        if (!rest_[i].clips.empty()) poseModel(placed, rest_[i], *models_[i], float(frame) / fps_);
+        if (!rest_[i].clips.empty()) poseModel(placed, rest_[i], *models_[i], clipTime(frame));
     }
 }
 

@@ -16,6 +16,7 @@ class FrameEvaluator {
     // the animation entry), the frame count and the framing of the automatic camera.
     explicit FrameEvaluator(const LoadedScene& rest);
 
+    // Frames to render: the sequence's, or 1 for a still at `animation.time`.
     int frameCount() const { return frameCount_; }
     float fps() const { return fps_; }
     bool animated() const { return animated_; }
@@ -43,10 +44,16 @@ class FrameEvaluator {
     void poseModel(PlacedModel& placed, const RestModel& rest, const Model& model,
                    float time) const;
 
+    // Where frame `frame` sits on the sequence's timeline, in (fractional) frames and in seconds:
+    // the frame itself, or animation.time for a still.
+    float framePosition(int frame) const;
+    float clipTime(int frame) const;
+
     Scene base_;
     std::vector<RestModel> rest_;
     std::vector<Model const*> models_;
     int frameCount_ = 1;
+    int sequenceFrames_ = 1;  // the sequence's length (a turntable turns over it), time or not
     float fps_ = 24.0f;
     bool animated_ = false;
     Bounds framing_;

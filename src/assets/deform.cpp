@@ -49,12 +49,16 @@ DeformedVertex deformVertex(const Primitive& prim, size_t v, std::span<const glm
     }
     if (prim.skin.sets == 0 || joints.empty()) return out;
     glm::mat4 blend(0.0f);
+    bool weighted = false;
     for (int s = 0; s < prim.skin.sets; ++s) {
         const size_t k = v * size_t(prim.skin.sets) + size_t(s);
         for (int c = 0; c < 4; ++c)
-            if (prim.skin.weights[k][c] != 0.0f)
+            if (prim.skin.weights[k][c] != 0.0f) {
                 blend += prim.skin.weights[k][c] * joints[prim.skin.joints[k][c]];
+                weighted = true;
+            }
     }
+    if (!weighted) return out;  // all weights 0: the rest position (the loader warned)
     out.position = glm::vec3(blend * glm::vec4(out.position, 1.0f));
     out.normal = glm::transpose(glm::inverse(glm::mat3(blend))) * out.normal;
     out.tangent = glm::mat3(blend) * out.tangent;

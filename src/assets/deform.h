@@ -25,6 +25,8 @@ struct DeformedVertex {
 // Vertex `v` of `prim` with morph `weights` (missing weights count as 0) and, when the primitive
 // is skinned and `joints` is not empty, the skin: p' = Σ w_i J[j_i] · (p + Σ_t w_t Δp_t); the
 // normal goes through the inverse transpose of that blend, the tangent through the blend itself.
+// The loader has made each vertex's weights sum to 1; a vertex whose weights are all 0 is not
+// skinned (its rest position), as in shaders/shared/deform.glsl.
 DeformedVertex deformVertex(const Primitive& prim, size_t v, std::span<const glm::mat4> joints,
                             std::span<const float> weights);
 

@@ -30,6 +30,28 @@ bool isShortOrByte(int componentType) {
            componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
 }
 
+// The spec asks for weights that sum to 1, but quantized exports (UNSIGNED_BYTE weights) miss
+// it slightly: each vertex's weights are divided by their sum, so the blend is affine. A vertex
+// whose weights are all 0 keeps them and is drawn unskinned (deformVertex, shared/deform.glsl).
+void normalizeSkinWeights(const Context& ctx, const std::string& where, SkinInfluences& skin) {
+    const size_t sets = size_t(skin.sets);
+    size_t unweighted = 0;
+    for (size_t v = 0; v < skin.weights.size() / sets; ++v) {
+        float sum = 0.0f;
+        for (size_t s = 0; s < sets; ++s)
+            sum += glm::dot(skin.weights[v * sets + s], glm::vec4(1.0f));
+        if (sum == 0.0f) {
+            ++unweighted;
+        } else if (sum != 1.0f) {
+            for (size_t s = 0; s < sets; ++s) skin.weights[v * sets + s] /= sum;
+        }
+    }
+    if (unweighted > 0)
+        ctx.warnings->push_back(
+            ctx.file + ": " + where + ": " + std::to_string(unweighted) +
+            " vertices have joint weights that sum to 0; they are drawn unskinned (rest position)");
+}
+
 }  // namespace
 
 SkinInfluences readInfluences(const Context& ctx, const tinygltf::Primitive& src,
@@ -83,6 +105,7 @@ SkinInfluences readInfluences(const Context& ctx, const tinygltf::Primitive& src
             skin.weights[i * sets + s] = w;
         });
     }
+    normalizeSkinWeights(ctx, where, skin);
     for (size_t k = 0; k < skin.joints.size(); ++k)
         for (int c = 0; c < 4; ++c) {
             if (skin.weights[k][c] == 0.0f)

@@ -13,16 +13,6 @@
 namespace pbr::gltf {
 namespace {
 
-const char* modeName(int mode) {
-    switch (mode) {
-        case TINYGLTF_MODE_POINTS: return "POINTS";
-        case TINYGLTF_MODE_LINE: return "LINES";
-        case TINYGLTF_MODE_LINE_LOOP: return "LINE_LOOP";
-        case TINYGLTF_MODE_LINE_STRIP: return "LINE_STRIP";
-        default: return "unknown";
-    }
-}
-
 // Replaces the per-vertex data of `prim` by that of vertices `source[i]` (skin and morph deltas too).
 void remapVertices(Primitive& prim, const std::vector<uint32_t>& source) {
     auto remap = [&](auto& values, size_t per) {
@@ -91,14 +81,10 @@ const TextureSlot* tangentSpaceMap(const Primitive& prim, const std::vector<Mate
 std::optional<Primitive> convertPrimitive(const Context& ctx, const tinygltf::Primitive& src, const std::string& where,
                                           const std::vector<Material>& materials, size_t variantCount) {
     const int mode = src.mode == -1 ? TINYGLTF_MODE_TRIANGLES : src.mode;
-    if (mode >= TINYGLTF_MODE_POINTS && mode <= TINYGLTF_MODE_LINE_STRIP) {
-        ctx.warnings->push_back(ctx.file + ": " + where + ": mode " + modeName(mode) +
-                                " not supported, primitive skipped");
-        return std::nullopt;
-    }
-    if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP &&
-        mode != TINYGLTF_MODE_TRIANGLE_FAN)
-        fail(ctx, where, "unknown primitive mode " + std::to_string(mode));
+    if (mode < TINYGLTF_MODE_POINTS || mode > TINYGLTF_MODE_TRIANGLE_FAN)
+        fail(ctx, where,
+             "unknown primitive mode " + std::to_string(mode) +
+                 "; expected 0 (POINTS) to 6 (TRIANGLE_FAN)");
     if (src.material != -1 && !inRange(src.material, materials.size()))
         fail(ctx, where, "material " + std::to_string(src.material) + " out of range (" +
                              std::to_string(materials.size()) + " materials)");
@@ -168,21 +154,33 @@ std::optional<Primitive> convertPrimitive(const Context& ctx, const tinygltf::Pr
         prim.indices.resize(vertexCount);
         std::iota(prim.indices.begin(), prim.indices.end(), 0u);
     }
-    if (mode == TINYGLTF_MODE_TRIANGLES) {
-        if (prim.indices.size() % 3 != 0) {
-            ctx.warnings->push_back(ctx.file + ": " + where + ": " + std::to_string(prim.indices.size()) +
-                                    " TRIANGLES indices is not a multiple of 3; the rest is dropped");
-            prim.indices.resize(prim.indices.size() / 3 * 3);
+    prim.topology = mode == TINYGLTF_MODE_POINTS       ? Topology::Points
+                    : mode <= TINYGLTF_MODE_LINE_STRIP ? Topology::Lines
+                                                       : Topology::Triangles;
+    if (mode == TINYGLTF_MODE_TRIANGLES || mode == TINYGLTF_MODE_LINE) {
+        const size_t per = mode == TINYGLTF_MODE_LINE ? 2 : 3;
+        if (prim.indices.size() % per != 0) {
+            ctx.warnings->push_back(
+                ctx.file + ": " + where + ": " + std::to_string(prim.indices.size()) +
+                (per == 2 ? " LINES" : " TRIANGLES") + " indices is not a multiple of " +
+                std::to_string(per) + "; the rest is dropped");
+            prim.indices.resize(prim.indices.size() / per * per);
         }
-    } else {
+    } else if (mode == TINYGLTF_MODE_LINE_STRIP || mode == TINYGLTF_MODE_LINE_LOOP) {
+        prim.indices = expandToLineList(prim.indices, mode);
+    } else if (mode != TINYGLTF_MODE_POINTS) {
         prim.indices = expandToTriangleList(prim.indices, mode);
     }
 
     prim.skin = readInfluences(ctx, src, where, vertexCount);
     prim.targets = readTargets(ctx, src, where, vertexCount);
-    if (!hasNormals) makeFlat(prim);
+    const bool triangles = prim.topology == Topology::Triangles;
+    // Points and lines without normals are drawn unlit (glTF's "Point and Line Materials");
+    // without tangents their normal maps are ignored rather than given generated tangents.
+    if (!hasNormals && triangles) makeFlat(prim);
+    prim.lit = hasNormals || triangles;
     prim.hasTangents = hasTangents;
-    const TextureSlot* map = tangentSpaceMap(prim, materials);
+    const TextureSlot* map = triangles ? tangentSpaceMap(prim, materials) : nullptr;
     if (!hasTangents && map) {
         const int uvSet = map->texCoord;
         if (!hasUv[uvSet])
@@ -212,6 +210,15 @@ std::vector<uint32_t> expandToTriangleList(const std::vector<uint32_t>& in, int 
             out.insert(out.end(), {in[i], in[i + 2], in[i + 1]});  // odd triangles swap to keep winding
         }
     }
+    return out;
+}
+
+std::vector<uint32_t> expandToLineList(const std::vector<uint32_t>& in, int mode) {
+    std::vector<uint32_t> out;
+    if (in.size() < 2) return out;
+    out.reserve(in.size() * 2);
+    for (size_t i = 0; i + 1 < in.size(); ++i) out.insert(out.end(), {in[i], in[i + 1]});
+    if (mode == TINYGLTF_MODE_LINE_LOOP) out.insert(out.end(), {in.back(), in.front()});
     return out;
 }
 

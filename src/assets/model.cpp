@@ -65,7 +65,8 @@ glm::vec3 Model::boundsMax() const {
 size_t Model::triangleCount() const {
     size_t count = 0;
     for (const MeshInstance& inst : instances)
-        for (const Primitive& prim : meshes[inst.mesh].primitives) count += prim.indices.size() / 3;
+        for (const Primitive& prim : meshes[inst.mesh].primitives)
+            if (prim.topology == Topology::Triangles) count += prim.indices.size() / 3;
     return count;
 }
 

@@ -121,10 +121,18 @@ struct MorphTarget {
     std::vector<glm::vec3> position, normal, tangent;
 };
 
-// A triangle list ready for upload; strips and fans are already expanded.
+// How a primitive's index list is drawn. glTF's strips, fans and loops are expanded on load, so
+// only lists remain: triangles (3 indices each), line segments (2 each) and points (1 each).
+enum class Topology { Triangles, Lines, Points };
+
+// A triangle, line or point list ready for upload; strips, fans and loops are already expanded.
 struct Primitive {
     std::vector<Vertex> vertices;
-    std::vector<uint32_t> indices;  // always a triangle list, every index < vertices.size()
+    std::vector<uint32_t> indices;  // a `topology` list, every index < vertices.size()
+    Topology topology = Topology::Triangles;
+    // False for points and lines without NORMAL: glTF recommends drawing them unlit, as base
+    // colour + emissive (triangles without NORMAL get flat normals instead and stay lit).
+    bool lit = true;
     int material = -1;              // index into Model::materials; -1 = glTF default material
     // KHR_materials_variants: the material of each of Model::variants (nullopt: `material`).
     std::vector<std::optional<int>> variantMaterials;

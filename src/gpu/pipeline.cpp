@@ -26,7 +26,7 @@ vk::raii::Pipeline createGraphicsPipeline(const vk::raii::Device& device, const 
         .pVertexBindingDescriptions = desc.bindings.data(),
         .vertexAttributeDescriptionCount = uint32_t(desc.attributes.size()),
         .pVertexAttributeDescriptions = desc.attributes.data()};
-    const vk::PipelineInputAssemblyStateCreateInfo inputAssembly{.topology = vk::PrimitiveTopology::eTriangleList};
+    const vk::PipelineInputAssemblyStateCreateInfo inputAssembly{.topology = desc.topology};
     const vk::PipelineViewportStateCreateInfo viewport{.viewportCount = 1, .scissorCount = 1};
     const vk::PipelineRasterizationStateCreateInfo raster{.polygonMode = vk::PolygonMode::eFill,
                                                           .cullMode = desc.cullMode,

@@ -21,6 +21,7 @@ struct GraphicsPipelineDesc {
     vk::Format colorFormat = vk::Format::eR32G32B32A32Sfloat;  // eUndefined: no colour attachment
     vk::Format depthFormat = vk::Format::eD32Sfloat;
     vk::SampleCountFlagBits samples = vk::SampleCountFlagBits::e1;
+    vk::PrimitiveTopology topology = vk::PrimitiveTopology::eTriangleList;  // lines: 1 px wide
     vk::CullModeFlags cullMode = vk::CullModeFlagBits::eBack;
     vk::FrontFace frontFace = vk::FrontFace::eCounterClockwise;
     bool depthTest = true;

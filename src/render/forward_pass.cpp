@@ -51,12 +51,13 @@ void recordForwardPass(const vk::raii::CommandBuffer& cmd, const FrameTargets& t
     vk::Pipeline bound{};
     auto drawAll = [&](std::span<const Draw> list) {
         for (const Draw& d : list) {
-            const vk::Pipeline wanted = d.deformed ? pipes.deformed(d.blend) : d.blend ? *pipes.blend : *pipes.opaque;
+            const vk::Pipeline wanted = pipes.forward(d.topology, d.deformed, d.blend);
             if (wanted != bound) cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, bound = wanted);
             if (d.deformed)
                 cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *pipes.layout, 2, {d.deform.set},
                                        {d.deform.poseOffset});
-            cmd.setCullMode(d.doubleSided ? vk::CullModeFlagBits::eNone : vk::CullModeFlagBits::eBack);
+            cmd.setCullMode(d.doubleSided || d.facingPerVertex ? vk::CullModeFlagBits::eNone
+                                                               : vk::CullModeFlagBits::eBack);
             cmd.setFrontFace(d.mirrored ? vk::FrontFace::eClockwise : vk::FrontFace::eCounterClockwise);
             cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *pipes.layout, 1, {d.material}, {});
             cmd.pushConstants<DrawConstants>(*pipes.layout, vk::ShaderStageFlagBits::eVertex, 0, d.constants);

@@ -169,12 +169,12 @@ GpuScene uploadScene(gpu::Context& ctx, const Pipelines& pipelines, const Defaul
         gpuScene.models.push_back(it->second);
     }
 
-    // One material set per (model, material, tangent presence).
+    // One material set per (model, material, tangent presence, lit).
     for (size_t mi = 0; mi < scene.models.size(); ++mi) {
         if (!scene.models[mi].visible) continue;
         for (const Mesh& mesh : scene.models[mi].model.meshes)
             for (const Primitive& prim : mesh.primitives) {
-                const GpuScene::MaterialKey key{mi, prim.material, prim.hasTangents};
+                const GpuScene::MaterialKey key{mi, prim.material, prim.hasTangents, prim.lit};
                 if (gpuScene.materialIndex.emplace(key, gpuScene.materials.size()).second)
                     gpuScene.materials.push_back(key);
             }
@@ -305,7 +305,8 @@ GpuScene uploadScene(gpu::Context& ctx, const Pipelines& pipelines, const Defaul
 void refreshScene(GpuScene& gpuScene, const LoadedScene& scene) {
     for (size_t i = 0; i < gpuScene.materials.size(); ++i) {
         const GpuScene::MaterialKey& key = gpuScene.materials[i];
-        const shader::MaterialUniforms u = materialUniforms(materialOf(scene.models[key.model].model, key.material), key.tangents);
+        const shader::MaterialUniforms u = materialUniforms(
+            materialOf(scene.models[key.model].model, key.material), key.tangents, key.lit);
         std::memcpy(static_cast<std::byte*>(gpuScene.materialUniforms.mapped) + i * gpuScene.materialStride, &u, sizeof u);
     }
     gpuScene.draws.clear();
@@ -327,7 +328,8 @@ void refreshScene(GpuScene& gpuScene, const LoadedScene& scene) {
                 draw.vertices = *buffers.first.buffer;
                 draw.indices = *buffers.second.buffer;
                 draw.indexCount = uint32_t(prim.indices.size());
-                draw.material = *gpuScene.materialSets[gpuScene.materialIndex.at({mi, prim.material, prim.hasTangents})];
+                draw.material = *gpuScene.materialSets[gpuScene.materialIndex.at(
+                    {mi, prim.material, prim.hasTangents, prim.lit})];
                 draw.constants = {world, normalMatrixFor(world)};
                 draw.blend = mat.alphaMode == AlphaMode::Blend;
                 draw.masked = mat.alphaMode == AlphaMode::Mask;
@@ -336,10 +338,18 @@ void refreshScene(GpuScene& gpuScene, const LoadedScene& scene) {
                 draw.center = inst.posedBounds  // a deformed mesh's undeformed bounds may be far off
                                   ? glm::vec3(placed.transform * glm::vec4((inst.posedMin + inst.posedMax) * 0.5f, 1.0f))
                                   : glm::vec3(world * glm::vec4((prim.boundsMin + prim.boundsMax) * 0.5f, 1.0f));
+                draw.topology = prim.topology;
                 draw.deformed = GpuDeform::deforms(inst, prim);
                 if (draw.deformed) draw.deform = gpuScene.deform.write({mi, size_t(inst.mesh), p}, inst, prim);
+                draw.facingPerVertex =
+                    draw.deformed && prim.skin.sets > 0 && prim.topology == Topology::Triangles &&
+                    std::any_of(inst.joints.begin(), inst.joints.end(), [](const glm::mat4& j) {
+                        return glm::determinant(glm::mat3(j)) < 0.0f;
+                    });
+                if (draw.facingPerVertex) draw.constants.normalMatrix[3][0] = 1.0f;
                 gpuScene.draws.push_back(draw);
-                gpuScene.triangles += prim.indices.size() / 3;
+                if (prim.topology == Topology::Triangles)
+                    gpuScene.triangles += prim.indices.size() / 3;
             }
         }
     }

@@ -32,7 +32,11 @@ struct Draw {
     bool masked = false;  // alpha mask: the shadow pass must test the base colour's alpha
     bool doubleSided = false;
     bool mirrored = false;  // negative determinant: winding flips
+    // A skinned triangle draw some of whose joint matrices mirror: not culled by the pipeline;
+    // pbr_deformed.vert orients each triangle by its blended joint matrix and pbr.frag culls.
+    bool facingPerVertex = false;
     glm::vec3 center{0.0f};  // world-space centre, for back-to-front sorting of blended draws
+    Topology topology = Topology::Triangles;  // lines and points: their own pipelines, no shadows
     bool deformed = false;   // skinned or morphed: pbr_deformed.vert with `deform` at set 2
     DeformBinding deform;
 };
@@ -53,6 +57,7 @@ struct GpuScene {
         size_t model;
         int material;
         bool tangents;
+        bool lit;  // Primitive::lit
         auto operator<=>(const MaterialKey&) const = default;
     };
     std::vector<std::shared_ptr<GpuModel>> models;  // one per LoadedScene::models entry

@@ -33,7 +33,7 @@ std::array<MaterialTexture, shader::kTextureSlotCount> materialTextures(const Ma
              {&m.anisotropy.texture, Linear}}};
 }
 
-shader::MaterialUniforms materialUniforms(const Material& m, bool hasTangents) {
+shader::MaterialUniforms materialUniforms(const Material& m, bool hasTangents, bool lit) {
     shader::MaterialUniforms u{};
     u.baseColorFactor = m.baseColorFactor;
     u.emissive = glm::vec4(m.emissiveFactor * m.emissiveStrength, 0.0f);
@@ -42,7 +42,11 @@ shader::MaterialUniforms materialUniforms(const Material& m, bool hasTangents) {
                      : m.alphaMode == AlphaMode::Blend ? shader::kAlphaBlend : shader::kAlphaOpaque;
     u.alpha = {m.alphaCutoff, float(mode), m.doubleSided ? 1.0f : 0.0f, m.clearcoat.normalScale};
     u.specular = glm::vec4(m.specular.colorFactor, m.specular.factor);
-    u.layers = {m.ior, m.unlit ? 1.0f : 0.0f, m.clearcoat.factor, m.clearcoat.roughnessFactor};
+    u.layers = {m.ior,
+                !lit      ? 2.0f
+                : m.unlit ? 1.0f
+                          : 0.0f,
+                m.clearcoat.factor, m.clearcoat.roughnessFactor};
     u.sheen = glm::vec4(m.sheen.colorFactor, m.sheen.roughnessFactor);
     const auto textures = materialTextures(m);
     int mask = 0;

@@ -21,6 +21,8 @@ struct MaterialTexture {
 // The material's texture slots in binding order: index = the shader's kTex* constant.
 std::array<MaterialTexture, shader::kTextureSlotCount> materialTextures(const Material& m);
 
-shader::MaterialUniforms materialUniforms(const Material& m, bool hasTangents);
+// `lit` false: a point or line primitive without normals, drawn as base colour + emissive
+// (layers.y = 2; KHR_materials_unlit is 1).
+shader::MaterialUniforms materialUniforms(const Material& m, bool hasTangents, bool lit = true);
 
 }  // namespace pbr

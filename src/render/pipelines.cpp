@@ -105,6 +105,25 @@ vk::Pipeline Pipelines::deformed(bool blendPipeline) const {
     return *pipeline;
 }
 
+vk::Pipeline Pipelines::forward(Topology topology, bool deformedDraw, bool blendPipeline) const {
+    if (topology == Topology::Triangles)
+        return deformedDraw ? deformed(blendPipeline) : blendPipeline ? *blend : *opaque;
+    const bool points = topology == Topology::Points;
+    vk::raii::Pipeline& pipeline = pointLinePipelines_[points][deformedDraw][blendPipeline];
+    if (!*pipeline) {
+        gpu::GraphicsPipelineDesc desc =
+            forwardDesc(*layout, samples, blendPipeline,
+                        deformedDraw ? std::span<const uint32_t>(pbr_deformed_vert_spv)
+                                     : std::span<const uint32_t>(pbr_vert_spv));
+        // 1 px points (the vertex shaders write gl_PointSize 1) and 1 px lines need neither
+        // largePoints nor wideLines. Culling does not apply to them.
+        desc.topology =
+            points ? vk::PrimitiveTopology::ePointList : vk::PrimitiveTopology::eLineList;
+        pipeline = gpu::createGraphicsPipeline(*device_, desc);
+    }
+    return *pipeline;
+}
+
 Pipelines::Pipelines(const gpu::Context& ctx, vk::SampleCountFlagBits sampleCount) : samples(sampleCount) {
     const vk::raii::Device& device = ctx.device();
     frameLayout = frameSetLayout(device);

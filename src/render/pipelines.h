@@ -4,6 +4,7 @@
 
 #include <glm/glm.hpp>
 
+#include "assets/model.h"
 #include "gpu/context.h"
 #include "shared/gpu_types.h"
 
@@ -26,7 +27,8 @@ struct Bindings {
 // Push constants of pbr.vert.
 struct DrawConstants {
     glm::mat4 model;
-    glm::mat4 normalMatrix;  // inverse-transpose 3x3; [3][3] = sign of det(model)
+    glm::mat4 normalMatrix;  // inverse-transpose 3x3; [3][3] = sign of det(model); [3][0] = 1:
+                             // facing per vertex (Draw::facingPerVertex)
 };
 static_assert(sizeof(DrawConstants) == 128, "must fit the 128-byte push-constant minimum");
 
@@ -49,9 +51,16 @@ struct Pipelines {
     // scenes have none, and pipeline creation JIT-compiles on lavapipe.
     vk::Pipeline deformed(bool blend) const;
 
+    // The forward pipeline of a draw: opaque or blend, pbr.vert or pbr_deformed.vert, and its
+    // topology (line and point lists are built on first use, like the deformed ones).
+    vk::Pipeline forward(Topology topology, bool deformed, bool blend) const;
+
   private:
     const vk::raii::Device* device_ = nullptr;
     mutable vk::raii::Pipeline opaqueDeformed_ = nullptr, blendDeformed_ = nullptr;
+    // [lines 0, points 1][deformed][blend]
+    mutable vk::raii::Pipeline pointLinePipelines_[2][2][2] = {
+        {{nullptr, nullptr}, {nullptr, nullptr}}, {{nullptr, nullptr}, {nullptr, nullptr}}};
 };
 
 }  // namespace pbr

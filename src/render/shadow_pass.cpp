@@ -23,7 +23,7 @@ std::vector<std::byte> contentKey(std::span<const Draw> draws, std::span<const s
     };
     for (const shader::ShadowView& view : views) append(view);
     for (const Draw& d : draws) {
-        if (d.blend) continue;
+        if (d.blend || d.topology != Topology::Triangles) continue;
         if (d.masked) return {};
         append(static_cast<VkBuffer>(d.vertices));
         append(static_cast<VkBuffer>(d.indices));
@@ -146,7 +146,8 @@ void ShadowMaps::render(gpu::Context& ctx, ShadowPipelines* pipes, vk::PipelineL
                 cmd.setScissor(0, vk::Rect2D{{0, 0}, extent});
                 vk::Pipeline bound{};
                 for (const Draw& d : draws) {
-                    if (d.blend) continue;
+                    if (d.blend || d.topology != Topology::Triangles)
+                        continue;  // points and lines cast none
                     const vk::Pipeline wanted = d.deformed ? pipes->deformed(d.masked)
                                                 : d.masked   ? pipes->masked()
                                                              : pipes->opaque();

@@ -255,6 +255,9 @@ struct AnimationDesc {
     bool present = false;      // the scene has an animation block
     std::optional<int> frames; // absent: the glTF clips' length at fps (else 1)
     float fps = 24.0f;
+    // A still at this time (seconds): one image of what the sequence shows at frame time · fps
+    // (glTF clips at `time`, tracks and turntable at that fractional frame).
+    std::optional<float> time;
     std::optional<TurntableDesc> turntable;
     std::vector<TrackDesc> tracks;
     std::vector<GltfAnimationRef> gltf;

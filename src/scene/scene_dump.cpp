@@ -142,6 +142,7 @@ json cameraToJson(const CameraDesc& c) {
 json animationToJson(const AnimationDesc& a) {
     json j = {{"fps", num(a.fps)}};
     if (a.frames) j["frames"] = *a.frames;
+    if (a.time) j["time"] = num(*a.time);
     if (a.turntable)
         j["turntable"] = {{"rotate", enumName(turntableSubjectNames(), a.turntable->subject)},
                           {"degrees", num(a.turntable->degrees)}};

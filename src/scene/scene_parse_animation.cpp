@@ -8,7 +8,8 @@ namespace pbr {
 
 namespace {
 
-const std::vector<std::string> kAnimationKeys = {"frames", "fps", "turntable", "tracks", "gltf"};
+const std::vector<std::string> kAnimationKeys = {"frames",    "fps",    "time",
+                                                 "turntable", "tracks", "gltf"};
 const std::vector<std::string> kTurntableKeys = {"rotate", "degrees"};
 const std::vector<std::string> kTrackKeys = {"path", "interpolation", "keys"};
 const std::vector<std::string> kKeyKeys = {"frame", "time", "value"};
@@ -199,6 +200,7 @@ AnimationDesc parseAnimation(ParseContext& ctx, const json& v, const std::string
     if (!r.ok) return a;
     r.integer("frames", a.frames, 1, 10000000);
     r.number("fps", a.fps, Range{0.0, 1000.0, true, false});
+    r.number("time", a.time, Range{0.0, 1e7});
     if (const json* t = r.get("turntable")) a.turntable = parseTurntable(d, *t, r.at("turntable"));
     if (const json* tracks = r.get("tracks")) {
         if (!tracks->is_array())
@@ -218,6 +220,10 @@ AnimationDesc parseAnimation(ParseContext& ctx, const json& v, const std::string
         for (const auto& [item, at] : items)
             if (auto ref = parseGltfRef(d, *item, at, models)) a.gltf.push_back(std::move(*ref));
     }
+    if (a.time && a.gltf.empty() && a.tracks.empty() && !a.turntable)
+        d.error(r.at("time"),
+                "a time poses what the animation plays, and it plays nothing: add 'gltf' (e.g. "
+                "{\"model\": 0}) to pose a model's glTF clips, or tracks or a turntable");
     if (!a.frames && a.gltf.empty() && (a.turntable || !a.tracks.empty()))
         d.error(ptr.empty() ? "/" : ptr,
                 "missing 'frames' (needed unless a glTF animation sets the length)");

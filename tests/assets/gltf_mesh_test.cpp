@@ -1,5 +1,6 @@
-// Mesh decoding: primitive modes, index types, normalized and sparse accessors, strides, flat
-// normals and the bounds checks that keep malformed files from reading out of bounds.
+// Mesh decoding: triangle modes (points and lines: gltf_point_line_test.cpp), index types,
+// normalized and sparse accessors, strides, flat normals and the bounds checks that keep malformed
+// files from reading out of bounds.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -240,21 +241,6 @@ TEST(GltfMesh, MissingNormalsGiveFlatNormals) {
     for (int c = 0; c < 3; ++c) EXPECT_EQ(p.vertices[p.indices[c]].normal, glm::vec3(0, 0, 1));
     for (int c = 3; c < 6; ++c) EXPECT_EQ(p.vertices[p.indices[c]].normal, glm::vec3(0, 1, 0));
     EXPECT_FALSE(p.hasTangents);  // no material, no normal map
-}
-
-TEST(GltfMesh, PointsAndLinesAreSkippedWithAWarning) {
-    GltfBuilder b;
-    const int pos = b.floats(kFourPoints);
-    const std::string a = "\"attributes\":{\"POSITION\":" + std::to_string(pos) + "}";
-    const auto path = b.write(test::testDir(), "lines.gltf",
-                              "\"meshes\":[{\"primitives\":[{" + a + ",\"mode\":0},{" + a + ",\"mode\":1},{" + a +
-                                  ",\"mode\":4}]}],\"nodes\":[{\"mesh\":0}],\"scenes\":[{\"nodes\":[0]}]");
-    const Model m = loadGltf(path);
-    ASSERT_EQ(m.meshes[0].primitives.size(), 1u);  // only the TRIANGLES one
-    EXPECT_EQ(m.meshes[0].primitives[0].indices.size(), 3u);  // 4 vertices: one whole triangle
-    ASSERT_GE(m.warnings.size(), 2u);
-    EXPECT_THAT(m.warnings[0], HasSubstr("primitives[0]: mode POINTS not supported"));
-    EXPECT_THAT(m.warnings[1], HasSubstr("primitives[1]: mode LINES not supported"));
 }
 
 }  // namespace

@@ -154,10 +154,11 @@ TEST(GltfSkin, SecondInfluenceSetAddsFourMoreJoints) {
     const Primitive& p = m.meshes[0].primitives[0];
     ASSERT_EQ(p.skin.sets, 2);
     const float w = 128.0f / 255.0f;  // normalized UNSIGNED_BYTE
+    // The weights 0.5 and w are divided by their sum on load: (0.5 (1,1,0) + w (0,2,0)) / (0.5 + w).
     for (size_t v = 0; v < p.vertices.size(); ++v)
-        if (p.vertices[v].position == glm::vec3(1, 1, 0))  // 0.5 (1,1,0) + w (0,2,0)
+        if (p.vertices[v].position == glm::vec3(1, 1, 0))
             expectNear(deformVertex(p, v, m.instances[0].joints, {}).position,
-                       {0.5f, 0.5f + 2 * w, 0});
+                       glm::vec3(0.5f, 0.5f + 2 * w, 0) / (0.5f + w));
 }
 
 TEST(GltfSkin, BadSkinDataNamesTheElement) {
