@@ -20,7 +20,7 @@ std::filesystem::path writePointLineGltf(const std::vector<glm::vec3>& positions
         attributes += ",\"NORMAL\":" +
                       std::to_string(b.floats(std::vector<glm::vec3>(positions.size(), {0, 0, 1})));
     return b.write(
-        testDir(), "pointline.gltf",
+        testDir(), "pointline" + std::to_string(mode) + (normals ? "n.gltf" : ".gltf"),
         singlePrimitive(
             "\"attributes\":{" + attributes + "},\"material\":0,\"mode\":" + std::to_string(mode),
             "\"materials\":[{\"pbrMetallicRoughness\":{\"baseColorFactor\":[0.25,0.5,0.75,1],"
@@ -38,7 +38,10 @@ pbr::Scene pointLineScene(const std::filesystem::path& gltf) {
     return scene;
 }
 
-TEST(PointsLines, HorizontalLineCoversExactlyTheCentreRowInItsUnlitColour) {
+// Each test is its own process under ctest (~1.3 s of device set-up on lavapipe), so the unlit
+// cases share one test.
+TEST(PointsLines, UnlitLinesAndPointsCoverExactlyTheirPixels) {
+    // A horizontal line through the centre: exactly the centre row, every pixel base + emissive.
     const pbr::Image image =
         render(pointLineScene(writePointLineGltf({{-10, 0, 0}, {10, 0, 0}}, 1)));
     const int row = image.height / 2;
@@ -54,27 +57,21 @@ TEST(PointsLines, HorizontalLineCoversExactlyTheCentreRowInItsUnlitColour) {
             ASSERT_FLOAT_EQ(p.g, 0.5f) << x;
             ASSERT_FLOAT_EQ(p.b, 0.75f) << x;
         }
-}
 
-TEST(PointsLines, LineLoopDrawsItsClosingSegment) {
+    // A point at the origin: the centre pixel only.
+    const pbr::Image point = render(pointLineScene(writePointLineGltf({{0, 0, 0}}, 0)));
+    EXPECT_EQ(coveredPixels(point), 1);
+    EXPECT_EQ(centrePixel(point).a, 1.0f);
+    EXPECT_FLOAT_EQ(centrePixel(point).g, 0.5f);
+
     // The strip (0.5, 0) → (10, 0) → (0, 1) → (−10, 0) covers the centre row only right of
     // x = 0.5; the loop's closing segment (−10, 0) → (0.5, 0) covers its left part too.
     const std::vector<glm::vec3> corners = {{0.5f, 0, 0}, {10, 0, 0}, {0, 1, 0}, {-10, 0, 0}};
     const pbr::Image strip = render(pointLineScene(writePointLineGltf(corners, 3)));
     const pbr::Image loop = render(pointLineScene(writePointLineGltf(corners, 2)));
-    const int row = strip.height / 2;
-    EXPECT_EQ(pixel(strip, 5, row).a,
-              0.0f);  // left of x = 0.5: only the closing segment reaches it
+    EXPECT_EQ(pixel(strip, 5, row).a, 0.0f);  // left of x = 0.5: only the closing segment
     EXPECT_EQ(pixel(loop, 5, row).a, 1.0f);
     EXPECT_EQ(pixel(loop, strip.width - 3, row).a, 1.0f);
-}
-
-TEST(PointsLines, PointIsOnePixel) {
-    const pbr::Image image = render(pointLineScene(writePointLineGltf({{0, 0, 0}}, 0)));
-    EXPECT_EQ(coveredPixels(image), 1);
-    const glm::vec4 c = centrePixel(image);
-    EXPECT_EQ(c.a, 1.0f);
-    EXPECT_FLOAT_EQ(c.g, 0.5f);
 }
 
 // With NORMAL the line is shaded like any surface: a light in front brightens it, and it is no

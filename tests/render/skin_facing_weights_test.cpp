@@ -73,41 +73,35 @@ TEST(SkinFacing, MirroringJointRendersLikeANegativeScaleNode) {
         const pbr::Image rigid =
             render(litScene(writeTriangle(doubleSided ? "rigid2.gltf" : "rigid1.gltf", {},
                                           ",\"scale\":[-1,1,1]", "{},{}", doubleSided)));
-        const pbr::Image skinned = render(litScene(writeTriangle(
-            "skinned.gltf", kAllOnJoint1, "", "{},{\"scale\":[-1,1,1]}", doubleSided)));
+        const pbr::Image skinned = render(
+            litScene(writeTriangle(doubleSided ? "skinned2.gltf" : "skinned1.gltf", kAllOnJoint1,
+                                   "", "{},{\"scale\":[-1,1,1]}", doubleSided)));
         ASSERT_GT(coveredPixels(rigid), 400) << "doubleSided " << doubleSided;
         EXPECT_EQ(coveredPixels(skinned), coveredPixels(rigid)) << "doubleSided " << doubleSided;
         EXPECT_LE(pixelsDifferingFrom(skinned, rigid, 1e-3f), 2) << "doubleSided " << doubleSided;
     }
+    // Seen from behind, the single-sided mirrored triangle is culled like the rigid mirrored one.
+    pbr::Scene behind = litScene(
+        writeTriangle("skinned3.gltf", kAllOnJoint1, "", "{},{\"scale\":[-1,1,1]}", false));
+    behind.camera.position.z = -4.0f;
+    EXPECT_EQ(coveredPixels(render(behind)), 0);
 }
 
-// Seen from behind, the single-sided mirrored triangle is culled like the rigid mirrored one.
-TEST(SkinFacing, MirroredBackFaceIsCulled) {
-    pbr::Scene scene =
-        litScene(writeTriangle("skinned.gltf", kAllOnJoint1, "", "{},{\"scale\":[-1,1,1]}", false));
-    scene.camera.position.z = -4.0f;
-    EXPECT_EQ(coveredPixels(render(scene)), 0);
-}
-
-// Weights 0.25 + 0.25 on joints at the origin: normalised, the triangle is drawn where it is. Raw,
-// the position's w would be 0.5: the same pixels, but the shading sees the fragment at half its
-// distance from the origin (and a light 1.5 away).
-TEST(SkinWeights, UnnormalisedWeightsDrawLikeTheRestPose) {
+// One test (one ~1.3 s device set-up under ctest) for both weight cases, each against the rigid
+// triangle. Weights 0.25 + 0.25 on joints at the origin: normalised, the triangle is drawn where
+// it is; raw, the position's w would be 0.5: the same pixels, but the shading would see the
+// fragment at half its distance from the origin (and from a light 1.5 away). All weights 0 (the
+// loader warns): the rest position, not a triangle collapsed to a point.
+TEST(SkinWeights, UnnormalisedAndZeroWeightsDrawLikeTheRestPose) {
     const pbr::Image rigid = render(litScene(writeTriangle("rigid.gltf", {}, "", "{},{}", false)));
-    const pbr::Image skinned = render(litScene(writeTriangle(
-        "skinned.gltf", std::vector<glm::vec4>(3, {0.25f, 0.25f, 0, 0}), "", "{},{}", false)));
     ASSERT_GT(coveredPixels(rigid), 400);
-    EXPECT_LE(pixelsDifferingFrom(skinned, rigid, 1e-3f), 2);
-}
-
-// All weights 0 (the loader warns): the rest position, not a triangle collapsed to a point.
-TEST(SkinWeights, ZeroWeightsDrawTheRestPosition) {
-    const pbr::Image rigid = render(litScene(writeTriangle("rigid.gltf", {}, "", "{},{}", false)));
-    const pbr::Image skinned =
-        render(litScene(writeTriangle("skinned.gltf", std::vector<glm::vec4>(3, glm::vec4(0.0f)),
-                                      "", "{},{\"translation\":[3,0,0]}", false)));
-    ASSERT_GT(coveredPixels(rigid), 400);
-    EXPECT_LE(pixelsDifferingFrom(skinned, rigid, 1e-3f), 2);
+    const pbr::Image quarters = render(litScene(writeTriangle(
+        "quarters.gltf", std::vector<glm::vec4>(3, {0.25f, 0.25f, 0, 0}), "", "{},{}", false)));
+    EXPECT_LE(pixelsDifferingFrom(quarters, rigid, 1e-3f), 2) << "weights 0.25 + 0.25";
+    const pbr::Image zeros =
+        render(litScene(writeTriangle("zeros.gltf", std::vector<glm::vec4>(3, glm::vec4(0.0f)), "",
+                                      "{},{\"translation\":[3,0,0]}", false)));
+    EXPECT_LE(pixelsDifferingFrom(zeros, rigid, 1e-3f), 2) << "weights all 0";
 }
 
 }  // namespace
