@@ -38,7 +38,10 @@ TEST(SampleModels, EveryModelLoads) {
         EXPECT_GT(m.triangleCount(), 0u);
         for (const Mesh& mesh : m.meshes)
             for (const Primitive& p : mesh.primitives) {
-                EXPECT_EQ(p.indices.size() % 3, 0u);
+                const size_t perPrimitive = p.topology == Topology::Triangles ? 3
+                                            : p.topology == Topology::Lines   ? 2
+                                                                              : 1;
+                EXPECT_EQ(p.indices.size() % perPrimitive, 0u);
                 for (uint32_t i : p.indices) ASSERT_LT(i, p.vertices.size());
                 EXPECT_LE(p.boundsMin.x, p.boundsMax.x);
                 if (p.material >= 0 && m.materials[size_t(p.material)].normal.present()) {
