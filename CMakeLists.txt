@@ -21,6 +21,7 @@ find_package(glm REQUIRED)
 find_package(TinyGLTF REQUIRED)
 find_package(draco REQUIRED)  # KHR_draco_mesh_compression (Debian libdraco-dev)
 find_package(meshoptimizer REQUIRED)  # EXT_meshopt_compression (Debian libmeshoptimizer-dev)
+find_package(assimp REQUIRED)  # OBJ, FBX, PLY, STL, DAE models (Debian libassimp-dev)
 find_package(OpenImageIO REQUIRED)
 # Debian 12's OpenImageIO config lists /usr/include/opencv4 although OIIO's headers never need it;
 # drop it rather than install OpenCV.
@@ -82,7 +83,8 @@ target_include_directories(pbrender_oiio PRIVATE ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(pbrender_oiio PRIVATE OpenImageIO::OpenImageIO pbr_warnings)
 add_dependencies(pbr_image pbrender_oiio)  # whatever links the image module can load it
 pbr_module(compare DEPS pbr_image nlohmann_json::nlohmann_json)
-pbr_module(assets DEPS pbr_image TinyGLTF::TinyGLTF draco::draco meshoptimizer::meshoptimizer glm::glm nlohmann_json::nlohmann_json)
+pbr_module(assets DEPS pbr_image TinyGLTF::TinyGLTF draco::draco meshoptimizer::meshoptimizer assimp::assimp glm::glm
+           nlohmann_json::nlohmann_json)
 pbr_module(scene  DEPS pbr_assets nlohmann_json::nlohmann_json)
 pbr_module(environment DEPS pbr_scene pbr_image PkgConfig::NETTLE)
 target_include_directories(pbr_environment PRIVATE ${XXHASH_INCLUDE_DIR})

@@ -8,6 +8,7 @@
 #include "assets/gltf_accessor.h"
 #include "assets/gltf_deform.h"
 #include "assets/gltf_variants.h"
+#include "assets/primitive_geometry.h"
 #include "assets/tangents.h"
 
 namespace pbr::gltf {
@@ -21,51 +22,6 @@ const char* modeName(int mode) {
         case TINYGLTF_MODE_LINE_STRIP: return "LINE_STRIP";
         default: return "unknown";
     }
-}
-
-// Replaces the per-vertex data of `prim` by that of vertices `source[i]` (skin and morph deltas too).
-void remapVertices(Primitive& prim, const std::vector<uint32_t>& source) {
-    auto remap = [&](auto& values, size_t per) {
-        if (values.empty()) return;
-        std::remove_reference_t<decltype(values)> out(source.size() * per);
-        for (size_t i = 0; i < source.size(); ++i)
-            for (size_t k = 0; k < per; ++k) out[i * per + k] = values[source[i] * per + k];
-        values = std::move(out);
-    };
-    remap(prim.vertices, 1);
-    remap(prim.skin.joints, size_t(prim.skin.sets));
-    remap(prim.skin.weights, size_t(prim.skin.sets));
-    for (MorphTarget& t : prim.targets) {
-        remap(t.position, 1);
-        remap(t.normal, 1);
-        remap(t.tangent, 1);
-    }
-}
-
-// Gives every triangle corner its own vertex and the face's normal (glTF: missing normals mean
-// flat shading).
-void makeFlat(Primitive& prim) {
-    prim.indices.resize(prim.indices.size() / 3 * 3);
-    remapVertices(prim, prim.indices);
-    for (size_t t = 0; t < prim.vertices.size(); t += 3) {
-        Vertex* v = &prim.vertices[t];
-        glm::vec3 n = glm::cross(v[1].position - v[0].position, v[2].position - v[0].position);
-        const float len = glm::length(n);
-        n = len > 0.0f && std::isfinite(len) ? n / len : glm::vec3(0.0f, 0.0f, 1.0f);
-        for (int c = 0; c < 3; ++c) v[c].normal = n;
-    }
-    std::iota(prim.indices.begin(), prim.indices.end(), 0u);
-}
-
-void computeBounds(Primitive& prim) {
-    if (prim.vertices.empty()) return;
-    glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
-    for (const Vertex& v : prim.vertices) {
-        lo = glm::min(lo, v.position);
-        hi = glm::max(hi, v.position);
-    }
-    prim.boundsMin = lo;
-    prim.boundsMax = hi;
 }
 
 // The tangent-space texture a material needs tangents for: its normal map, else its clearcoat's,
@@ -180,7 +136,7 @@ std::optional<Primitive> convertPrimitive(const Context& ctx, const tinygltf::Pr
 
     prim.skin = readInfluences(ctx, src, where, vertexCount);
     prim.targets = readTargets(ctx, src, where, vertexCount);
-    if (!hasNormals) makeFlat(prim);
+    if (!hasNormals) makeFlatShaded(prim);
     prim.hasTangents = hasTangents;
     const TextureSlot* map = tangentSpaceMap(prim, materials);
     if (!hasTangents && map) {
@@ -193,7 +149,7 @@ std::optional<Primitive> convertPrimitive(const Context& ctx, const tinygltf::Pr
     }
     if (!hasTangents)  // generated (or no) tangents: a target's TANGENT deltas have no base
         for (MorphTarget& t : prim.targets) t.tangent.clear();
-    computeBounds(prim);
+    computePrimitiveBounds(prim);
     return prim;
 }
 

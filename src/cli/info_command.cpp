@@ -5,7 +5,7 @@
 #include <glm/detail/setup.hpp>
 #include <nlohmann/json.hpp>
 
-#include "assets/gltf_loader.h"
+#include "assets/model_loader.h"
 #include "cli/command.h"
 #include "cli/model_summary.h"
 #include "core/byte_size.h"
@@ -29,11 +29,11 @@ Command registerInfoCommand(CLI::App& parent) {
     sub->add_flag("--json", *json, "Print the same information as JSON on stdout");
     auto model = std::make_shared<std::string>();
     sub->add_option("--model", *model,
-                    "Instead: what this glTF file holds as pbrender loads it (meshes, materials and their "
-                    "KHR_materials layers, KHR_materials_variants, animations); no device is opened");
+                    "Instead: what this model file (glTF, OBJ, FBX, PLY, STL, DAE) holds as pbrender loads it (meshes, "
+                    "materials and their KHR_materials layers, KHR_materials_variants, animations); no device is opened");
     return {sub, [device, json, model]() {
         if (!model->empty()) {
-            const nlohmann::json summary = modelSummary(loadGltf(*model));
+            const nlohmann::json summary = modelSummary(loadModel(*model));
             std::printf("%s", *json ? (dumpJson(summary, 2) + "\n").c_str() : modelSummaryText(summary).c_str());
             return int(kExitOk);
         }

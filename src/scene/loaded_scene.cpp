@@ -6,7 +6,7 @@
 #include <limits>
 
 #include "assets/builtin_models.h"
-#include "assets/gltf_loader.h"
+#include "assets/model_loader.h"
 #include "assets/material_variants.h"
 #include "core/error.h"
 #include "core/log.h"
@@ -51,7 +51,7 @@ LoadedScene loadScene(const Scene& scene, RenderStats& stats, size_t memoryCeili
     for (const ModelDesc& desc : scene.models) {
         PlacedModel placed;
         placed.visible = desc.visible;
-        placed.model = desc.builtin.empty() ? loadGltf(desc.path, {.allowExternalPaths = scene.allowExternalPaths,
+        placed.model = desc.builtin.empty() ? loadModel(desc.path, {.allowExternalPaths = scene.allowExternalPaths,
                                                                    .sceneIndex = desc.gltfSceneIndex,
                                                                    .sceneName = desc.gltfSceneName})
                                             : makeBuiltinModel(desc.builtin);

@@ -6,6 +6,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "assets/builtin_models.h"
+#include "assets/model_loader.h"
 #include "scene/scene_parse_parts.h"
 
 namespace pbr {
@@ -172,7 +173,10 @@ ModelDesc parseModel(ParseContext& ctx, const json& v, const std::string& ptr) {
         d.error(ptr, "missing 'path' (a glTF file) or 'builtin' (one of " +
                          joinNames(builtinModelNames()) + ")");
     if (path)
-        if (auto p = readPath(d, ctx.roots, *path, r.at("path"), PathKind::File)) m.path = *p;
+        if (auto p = readPath(d, ctx.roots, *path, r.at("path"), PathKind::File)) {
+            m.path = *p;
+            if (!modelFormatFor(m.path)) d.error(r.at("path"), unsupportedModelFormatProblem(m.path));
+        }
     if (builtin) {
         if (auto name = readString(d, *builtin, r.at("builtin"))) {
             const auto names = builtinModelNames();
@@ -190,6 +194,13 @@ ModelDesc parseModel(ParseContext& ctx, const json& v, const std::string& ptr) {
             else m.variant = *name;
         }
     }
+    // 'scene' and 'variant' choose among what a glTF file holds; the other formats have neither.
+    if (const auto format = m.path.empty() ? std::nullopt : modelFormatFor(m.path); format && *format != ModelFormat::Gltf)
+        for (const char* key : {"scene", "variant"})
+            if (r.get(key))
+                d.error(r.at(key), std::string("'") + key + "' picks one of a glTF file's " +
+                                       (key[0] == 's' ? "scenes" : "KHR_materials_variants") + "; " +
+                                       m.path.filename().string() + " is " + modelFormatName(*format) + ", not glTF");
     if (const json* t = r.get("transform")) m.transform = parseTransform(ctx, *t, r.at("transform"));
     r.boolean("visible", m.visible);
     if (const json* mats = r.get("materials")) m.materials = parseMaterials(ctx, *mats, r.at("materials"));
