@@ -8,11 +8,13 @@
 
 #include <assimp/Importer.hpp>
 #include <cmath>
+#include <fstream>
 #include <limits>
 #include <optional>
 
 #include "assets/assimp_file_access.h"
 #include "assets/assimp_material.h"
+#include "assets/model_loader.h"
 #include "assets/primitive_geometry.h"
 #include "assets/tangents.h"
 #include "core/error.h"
@@ -145,6 +147,18 @@ void warnAboutUnreadParts(const aiScene& scene, const std::string& file,
                            " ignored (only glTF animations are read)");
 }
 
+// Assimp 5.2's PLY reader never returns on a header without `end_header` (a truncated file), so
+// that is checked first: the header must end within its first MiB.
+void requireCompletePlyHeader(const fs::path& path, const std::string& file) {
+    std::ifstream in(path, std::ios::binary);
+    std::string line;
+    for (size_t read = 0; read < (1u << 20) && std::getline(in, line); read += line.size() + 1) {
+        if (!line.empty() && line.back() == '\r') line.pop_back();
+        if (line == "end_header") return;
+    }
+    throw InputError(file, "PLY header has no 'end_header' line (a truncated or non-PLY file?)");
+}
+
 }  // namespace
 
 std::optional<glm::mat4> axisConversionMatrix(int up, int upSign, int front, int frontSign,
@@ -178,6 +192,8 @@ Model loadAssimp(const fs::path& path, const AssimpLoadOptions& options) {
     AssimpFileAccess access;
     access.model = fs::weakly_canonical(fs::absolute(path, ec), ec);
     access.allowExternal = options.allowExternalPaths;
+
+    if (modelFormatFor(path) == ModelFormat::Ply) requireCompletePlyHeader(path, file);
 
     Assimp::Importer importer;
     importer.SetIOHandler(new PolicyIoSystem(access));  // the importer owns and deletes it
