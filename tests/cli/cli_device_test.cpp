@@ -71,4 +71,20 @@ TEST(CliInfoModel, ListsMaterialsLayersAndVariants) {
     EXPECT_TRUE(contains(missing.err, "none.gltf: no such file")) << missing.err;
 }
 
+// `info --model` and `render` on a format read through Assimp; a bad one is exit 2 with no output.
+TEST(CliInfoModel, ReadsOtherFormatsThroughAssimp) {
+    const std::string data = std::string(PBR_SOURCE_DIR) + "/tests/data/assimp/";
+    const RunResult r = runPbrender("info --model " + data + "cube.obj");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_TRUE(contains(r.out, "2 meshes, 2 primitives, 2 instances, 12 triangles")) << r.out;
+    EXPECT_TRUE(contains(r.out, "0: 'metal'")) << r.out;
+    const auto dir = freshTempDir("info-model-assimp");
+    const auto bad = writeText(dir / "broken.ply", "ply\nformat ascii 1.0\nelement vertex x\nend_header\n");
+    const auto scene = writeText(dir / "s.json", R"({"version": 1, "models": [{"path": "broken.ply"}]})");
+    const RunResult render = runPbrender("render " + scene.string() + " --width 16 --height 16 -o " + (dir / "out.png").string());
+    EXPECT_EQ(render.exitCode, 2);
+    EXPECT_TRUE(contains(render.err, bad.string() + ": cannot be read by Assimp")) << render.err;
+    EXPECT_FALSE(std::filesystem::exists(dir / "out.png"));
+}
+
 }  // namespace
