@@ -52,7 +52,7 @@ std::string commandPath(const CLI::App& app) {
 }  // namespace
 
 int runApp(int argc, const char* const* argv) {
-    CLI::App app{"pbrender — a headless, physically based renderer for glTF 2.0 scenes", "pbrender"};
+    CLI::App app{"pbrender — a headless, physically based renderer for glTF 2.0 (and OBJ, FBX, PLY, STL, DAE) scenes", "pbrender"};
     app.footer(kFooter);
     app.set_version_flag("--version", versionLine(),
                          "Print the version, git commit and build type, and exit");

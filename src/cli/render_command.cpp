@@ -24,7 +24,7 @@ Command registerRenderCommand(CLI::App& parent) {
     sub->add_option("--set", args->sets, "Override a scene value, repeatable: PATH=VALUE, e.g. camera.fov=30");
     sub->add_option("--search-path", args->searchPaths, "Extra folder to resolve relative scene paths in, repeatable");
     sub->add_flag("--allow-external-paths", args->allowExternalPaths,
-                  "Let glTF buffer and image URIs leave the model's folder tree (../, absolute paths, file://) "
+                  "Let glTF buffer and image URIs (and OBJ/FBX/DAE material and texture files) leave the model's folder tree (../, absolute paths, file://) "
                   "and the scene's own \"output\" paths leave the scene's folder; refused by default so a "
                   "hostile model cannot read other files nor a hostile scene overwrite them (docs/gltf-support.md)");
     sub->add_option("--width", args->width, "Image width in pixels (render.width)");

@@ -1,12 +1,13 @@
 // OBJ/FBX/PLY/STL/DAE through Assimp (docs/other-formats.md): the hand-written files of
 // tests/data/assimp load into the geometry, materials and units their text states.
+#include "assets/assimp_loader.h"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 
-#include "assets/assimp_loader.h"
 #include "assets/assimp_material.h"
 #include "assets/model_loader.h"
 #include "core/error.h"
@@ -52,9 +53,12 @@ void expectVec3Near(const glm::vec3& actual, const glm::vec3& expected, float ep
 // Each triangle's stored normals against the normal of its corners (winding is front-facing).
 void expectNormalsMatchFaces(const Primitive& p) {
     for (size_t t = 0; t + 2 < p.indices.size(); t += 3) {
-        const Vertex* v[3] = {&p.vertices[p.indices[t]], &p.vertices[p.indices[t + 1]], &p.vertices[p.indices[t + 2]]};
-        const glm::vec3 face = glm::normalize(glm::cross(v[1]->position - v[0]->position, v[2]->position - v[0]->position));
-        for (const Vertex* c : v) EXPECT_GT(glm::dot(c->normal, face), 0.999f) << "triangle " << t / 3;
+        const Vertex* v[3] = {&p.vertices[p.indices[t]], &p.vertices[p.indices[t + 1]],
+                              &p.vertices[p.indices[t + 2]]};
+        const glm::vec3 face = glm::normalize(
+            glm::cross(v[1]->position - v[0]->position, v[2]->position - v[0]->position));
+        for (const Vertex* c : v)
+            EXPECT_GT(glm::dot(c->normal, face), 0.999f) << "triangle " << t / 3;
     }
 }
 
@@ -109,9 +113,9 @@ TEST(AssimpLoader, ObjMaterialsMapToMetallicRoughness) {
 TEST(AssimpLoader, PhongExponentToRoughness) {
     // Beckmann alpha = sqrt(2 / (Ns + 2)) (Walter et al. 2007); roughness = sqrt(alpha).
     EXPECT_FLOAT_EQ(roughnessFromPhongExponent(0.0f), 1.0f);
-    EXPECT_NEAR(roughnessFromPhongExponent(2.0f), 0.840896f, 1e-6f);   // 0.5^(1/4)
-    EXPECT_NEAR(roughnessFromPhongExponent(30.0f), 0.5f, 1e-6f);       // (1/16)^(1/4)
-    EXPECT_NEAR(roughnessFromPhongExponent(510.0f), 0.25f, 1e-6f);     // (1/256)^(1/4)
+    EXPECT_NEAR(roughnessFromPhongExponent(2.0f), 0.840896f, 1e-6f);  // 0.5^(1/4)
+    EXPECT_NEAR(roughnessFromPhongExponent(30.0f), 0.5f, 1e-6f);      // (1/16)^(1/4)
+    EXPECT_NEAR(roughnessFromPhongExponent(510.0f), 0.25f, 1e-6f);    // (1/256)^(1/4)
     EXPECT_FLOAT_EQ(roughnessFromPhongExponent(-5.0f), 1.0f);
 }
 
@@ -157,7 +161,8 @@ TEST(AssimpLoader, ObjTextureSlots) {
     for (const Vertex& v : quad.vertices) {
         expectVec3Near(glm::vec3(v.tangent), {1.0f, 0.0f, 0.0f});  // along +U = +x
         // cross(N, T) * w points along -V (glTF's up in texture space) = +y here.
-        expectVec3Near(glm::cross(v.normal, glm::vec3(v.tangent)) * v.tangent.w, {0.0f, 1.0f, 0.0f});
+        expectVec3Near(glm::cross(v.normal, glm::vec3(v.tangent)) * v.tangent.w,
+                       {0.0f, 1.0f, 0.0f});
     }
     EXPECT_EQ(m.images.size(), 3u);  // checker, packed metallic-roughness, normal map
 }
@@ -167,9 +172,10 @@ TEST(AssimpLoader, GreyBumpMapIsNotANormalMapAndMissingNormalsAreFlat) {
     EXPECT_FALSE(materialNamed(m, "bump_only").normal.present());
     ASSERT_EQ(m.warnings.size(), 1u);
     EXPECT_THAT(m.warnings[0], HasSubstr("grey-height.png' is a grey height map"));
-    const Primitive& tri = primitiveOfMesh(m, "tri");  // corners (0,0,1) (1,0,1) (0,1,1), no vn
+    const Primitive& tri = primitiveOfMesh(m, "tri");  // corners (0,0,1) (1,0,1) (0,1,2), no vn
     ASSERT_EQ(tri.vertices.size(), 3u);
-    for (const Vertex& v : tri.vertices) expectVec3Near(v.normal, {0.0f, 0.0f, 1.0f});
+    // cross((1,0,0), (0,1,1)) = (0,-1,1), normalised.
+    for (const Vertex& v : tri.vertices) expectVec3Near(v.normal, {0.0f, -0.707107f, 0.707107f});
     EXPECT_FALSE(tri.hasTangents);
 }
 
@@ -179,9 +185,10 @@ TEST(AssimpLoader, PlyTriangleWithVertexColours) {
     const Primitive& p = m.meshes[0].primitives.at(0);
     ASSERT_EQ(p.indices.size(), 3u);
     expectVec3Near(m.boundsMin(), {0.0f, 0.0f, 0.0f});
-    expectVec3Near(m.boundsMax(), {2.0f, 1.0f, 0.0f});
+    expectVec3Near(m.boundsMax(), {2.0f, 1.0f, 1.0f});
     for (const Vertex& v : p.vertices) {
-        expectVec3Near(v.normal, {0.0f, 0.0f, 1.0f});  // generated: flat, counter-clockwise front
+        // Generated, flat, counter-clockwise front: cross((2,0,0), (0,1,1)) = (0,-2,2), normalised.
+        expectVec3Near(v.normal, {0.0f, -0.707107f, 0.707107f});
         // 8-bit sRGB 255/0 → linear 1/0.
         const glm::vec3 expected = v.position.x > 1.0f   ? glm::vec3(0, 1, 0)
                                    : v.position.y > 0.5f ? glm::vec3(0, 0, 1)
@@ -237,11 +244,16 @@ TEST(AssimpLoader, AxisConversionMatrix) {
 
 TEST(AssimpLoader, MissingBadAndUnknownFilesNameTheFile) {
     const fs::path dir = test::testDir();
-    EXPECT_THAT(modelLoadError(dir / "nothing.obj"), HasSubstr((dir / "nothing.obj").string() + ": no such file"));
-    const fs::path bad = test::writeFile(dir, "bad.ply", "ply\nformat ascii 1.0\nelement vertex x\nend_header\n");
-    EXPECT_THAT(modelLoadError(bad), HasSubstr(bad.string() + ": cannot be read by Assimp: Invalid .ply file"));
-    const fs::path truncated = test::writeFile(dir, "truncated.ply", "ply\nformat binary_big_endian 1.0\n");
-    EXPECT_THAT(modelLoadError(truncated), HasSubstr(truncated.string() + ": PLY header has no 'end_header' line"));
+    EXPECT_THAT(modelLoadError(dir / "nothing.obj"),
+                HasSubstr((dir / "nothing.obj").string() + ": no such file"));
+    const fs::path bad =
+        test::writeFile(dir, "bad.ply", "ply\nformat ascii 1.0\nelement vertex x\nend_header\n");
+    EXPECT_THAT(modelLoadError(bad),
+                HasSubstr(bad.string() + ": cannot be read by Assimp: Invalid .ply file"));
+    const fs::path truncated =
+        test::writeFile(dir, "truncated.ply", "ply\nformat binary_big_endian 1.0\n");
+    EXPECT_THAT(modelLoadError(truncated),
+                HasSubstr(truncated.string() + ": PLY header has no 'end_header' line"));
     const fs::path fbx = test::writeFile(dir, "bad.fbx", "Kaydara FBX Binary  \x00 garbage");
     EXPECT_THAT(modelLoadError(fbx), HasSubstr(fbx.string() + ": cannot be read by Assimp: "));
     const fs::path unknown = test::writeFile(dir, "mesh.3ds", "x");
@@ -254,11 +266,14 @@ TEST(AssimpLoader, MissingBadAndUnknownFilesNameTheFile) {
 
 TEST(AssimpLoader, TextureProblemsNameMaterialAndFile) {
     const fs::path dir = test::testDir();
-    const std::string quad = "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nusemtl skin\nf 1/1 2/1 3/1\n";
+    const std::string quad =
+        "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nusemtl skin\nf 1/1 2/1 3/1\n";
     test::writeFile(dir, "m.mtl", "newmtl skin\nmap_Kd missing.png\n");
     const fs::path obj = test::writeFile(dir, "m.obj", quad);
     const std::string missing = modelLoadError(obj);
-    EXPECT_THAT(missing, HasSubstr(obj.string() + ": material \"skin\": Diffuse texture 'missing.png': no such file"));
+    EXPECT_THAT(missing,
+                HasSubstr(obj.string() +
+                          ": material \"skin\": Diffuse texture 'missing.png': no such file"));
 
     test::writeFile(dir, "m.mtl", "newmtl skin\nmap_Kd ../outside.png\n");
     EXPECT_THAT(modelLoadError(obj), HasSubstr("outside the model's folder"));
