@@ -189,9 +189,11 @@ TEST(AssimpLoader, PlyTriangleWithVertexColours) {
     for (const Vertex& v : p.vertices) {
         // Generated, flat, counter-clockwise front: cross((2,0,0), (0,1,1)) = (0,-2,2), normalised.
         expectVec3Near(v.normal, {0.0f, -0.707107f, 0.707107f});
-        // 8-bit sRGB 255/0 → linear 1/0.
+        // 8-bit sRGB → linear by the sRGB formula: 255 → 1, 0 → 0, 188 → ((188/255 + 0.055)
+        // / 1.055)^2.4.
+        const float blue = std::pow((188.0f / 255.0f + 0.055f) / 1.055f, 2.4f);
         const glm::vec3 expected = v.position.x > 1.0f   ? glm::vec3(0, 1, 0)
-                                   : v.position.y > 0.5f ? glm::vec3(0, 0, 1)
+                                   : v.position.y > 0.5f ? glm::vec3(0, 0, blue)
                                                          : glm::vec3(1, 0, 0);
         expectVec3Near(glm::vec3(v.color), expected);
     }
