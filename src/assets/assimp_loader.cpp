@@ -39,7 +39,7 @@ glm::mat4 glmFromAssimp(const aiMatrix4x4& m) {
                      m.b4, m.c4, m.d4);
 }
 
-float srgbToLinearChannel(float c) {
+float assimpSrgbToLinear(float c) {
     return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
 }
 
@@ -91,7 +91,7 @@ std::optional<Primitive> convertAssimpMesh(const aiMesh& src, size_t index,
         if (src.mTextureCoords[1]) v.uv1 = {src.mTextureCoords[1][i].x, src.mTextureCoords[1][i].y};
         if (src.mColors[0]) {  // 8-bit sRGB in PLY and DCC exports; the vertex colour is linear
             const aiColor4D& c = src.mColors[0][i];
-            v.color = {srgbToLinearChannel(c.r), srgbToLinearChannel(c.g), srgbToLinearChannel(c.b),
+            v.color = {assimpSrgbToLinear(c.r), assimpSrgbToLinear(c.g), assimpSrgbToLinear(c.b),
                        c.a};
         }
     }

@@ -160,7 +160,7 @@ TextureSlot assimpTextureSlot(AssimpMaterialContext& ctx, const aiMaterial& m, a
     return slot;
 }
 
-bool isGreyImage(const ImageData& image) {
+bool isGreyTextureImage(const ImageData& image) {
     for (size_t i = 0; i + 3 < image.rgba.size(); i += 4)
         if (image.rgba[i] != image.rgba[i + 1] || image.rgba[i] != image.rgba[i + 2]) return false;
     return true;
@@ -232,7 +232,7 @@ void readAssimpNormalMap(AssimpMaterialContext& ctx, const aiMaterial& m, const 
             assimpTextureRef(ctx, m, aiTextureType_HEIGHT, where);
         if (!bump) return;
         ImageData image = readAssimpTexture(ctx, *bump, aiTextureType_HEIGHT, where);
-        if (isGreyImage(image)) {
+        if (isGreyTextureImage(image)) {
             ctx.model->warnings.push_back(
                 where + ": bump texture '" + bump->written +
                 "' is a grey height map; only normal maps are used (left out)");

@@ -227,7 +227,7 @@ TEST(SceneTransform, MatrixIsColumnMajorAndQuatIsXyzw) {
 TEST(SceneCamera, ModesFollowTheKeysGiven) {
     const auto camera = [](const char* text) {
         return parseScene(json::parse(std::string(R"({"version": 1, "models": [{"builtin": "sphere"}, )") +
-                                      R"({"path": ")" + PBR_SOURCE_DIR + R"(/CMakeLists.txt"}], "camera": )" +
+                                      R"({"path": ")" + PBR_SOURCE_DIR + R"(/tests/data/meshopt/suzanne-meshopt.gltf"}], "camera": )" +
                                       text + "}"),
                           {}, {})
             .camera;
