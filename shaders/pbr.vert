@@ -11,10 +11,11 @@ layout(location = 5) in vec4 inColor;
 
 layout(set = 0, binding = kBindingFrameUniforms) uniform Frame { FrameUniforms frame; };
 
-layout(push_constant) uniform Draw {
-    mat4 model;
-    mat4 normalMatrix;  // inverse-transpose of model's 3x3; w of column 3 = sign of det(model)
-} draw;
+// Per instance (vertex binding 1, one element per instance: DrawConstants in
+// src/render/pipelines.h), so that the instances of one primitive are one instanced draw.
+layout(location = 6) in mat4 instanceModel;
+layout(location = 10) in mat4 instanceNormalMatrix;  // inverse-transpose of the model's 3x3; [3][3] = sign of
+                                                     // det(model); [3][0] = 1: facing decided per vertex
 
 layout(location = 0) out vec3 outWorldPos;
 layout(location = 1) out vec3 outNormal;
@@ -25,11 +26,11 @@ layout(location = 5) out vec4 outColor;
 layout(location = 6) flat out vec2 outFacing;  // x facing sign, y 1: cull in the fragment shader
 
 void main() {
-    vec4 world = draw.model * vec4(inPosition, 1.0);
+    vec4 world = instanceModel * vec4(inPosition, 1.0);
     outWorldPos = world.xyz;
-    outNormal = mat3(draw.normalMatrix) * inNormal;
+    outNormal = mat3(instanceNormalMatrix) * inNormal;
     // A mirrored transform flips handedness, so the bitangent sign flips with it.
-    outTangent = vec4(mat3(draw.model) * inTangent.xyz, inTangent.w * draw.normalMatrix[3][3]);
+    outTangent = vec4(mat3(instanceModel) * inTangent.xyz, inTangent.w * instanceNormalMatrix[3][3]);
     outUv0 = inUv0;
     outUv1 = inUv1;
     outColor = inColor;

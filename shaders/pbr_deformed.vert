@@ -14,11 +14,11 @@ layout(location = 5) in vec4 inColor;
 
 layout(set = 0, binding = kBindingFrameUniforms) uniform Frame { FrameUniforms frame; };
 
-layout(push_constant) uniform Draw {
-    mat4 model;
-    mat4 normalMatrix;  // inverse-transpose of model's 3x3; w of column 3 = sign of det(model);
-                        // x of column 3 = 1: some joint matrix mirrors (facing decided per vertex)
-} draw;
+// Per instance (vertex binding 1, one element per instance: DrawConstants in
+// src/render/pipelines.h), so that the instances of one primitive are one instanced draw.
+layout(location = 6) in mat4 instanceModel;
+layout(location = 10) in mat4 instanceNormalMatrix;  // inverse-transpose of the model's 3x3; [3][3] = sign of
+                                                     // det(model); [3][0] = 1: facing decided per vertex
 
 layout(location = 0) out vec3 outWorldPos;
 layout(location = 1) out vec3 outNormal;
@@ -34,19 +34,19 @@ void main() {
     morph(v, position, normal, tangent);
     const mat4 skin = skinMatrix(v);
     const mat3 skinNormal = transpose(inverse(mat3(skin)));
-    vec4 world = draw.model * (skin * vec4(position, 1.0));
+    vec4 world = instanceModel * (skin * vec4(position, 1.0));
     outWorldPos = world.xyz;
-    outNormal = mat3(draw.normalMatrix) * (skinNormal * normal);
+    outNormal = mat3(instanceNormalMatrix) * (skinNormal * normal);
     // A blended joint matrix with a negative determinant mirrors the vertex like a negative-scale
     // node: handedness (the bitangent sign) and, for the triangle, which side faces the camera.
     const float skinSign = determinant(mat3(skin)) < 0.0 ? -1.0 : 1.0;
-    outTangent = vec4(mat3(draw.model) * (mat3(skin) * tangent), inTangent.w * draw.normalMatrix[3][3] * skinSign);
+    outTangent = vec4(mat3(instanceModel) * (mat3(skin) * tangent), inTangent.w * instanceNormalMatrix[3][3] * skinSign);
     outUv0 = inUv0;
     outUv1 = inUv1;
     outColor = inColor;
     // Flagged draws (the CPU saw a mirroring joint) are drawn without culling; the fragment
     // shader culls and orients by gl_FrontFacing flipped where the provoking vertex is mirrored.
-    outFacing = draw.normalMatrix[3][0] != 0.0 ? vec2(skinSign, 1.0) : vec2(1.0, 0.0);
+    outFacing = instanceNormalMatrix[3][0] != 0.0 ? vec2(skinSign, 1.0) : vec2(1.0, 0.0);
     gl_Position = frame.viewProj * world;
     gl_PointSize = 1.0;  // POINTS are 1 px (glTF's recommendation); undefined unless written
 }

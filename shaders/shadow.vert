@@ -7,10 +7,11 @@ layout(location = 3) in vec2 inUv0;
 layout(location = 4) in vec2 inUv1;
 layout(location = 5) in vec4 inColor;
 
-layout(push_constant) uniform Draw {
-    mat4 model;
+layout(location = 6) in mat4 instanceModel;  // per instance (vertex binding 1)
+
+layout(push_constant) uniform Layer {
     mat4 lightViewProj;
-} draw;
+} layer;
 
 layout(location = 0) out vec2 outUv0;
 layout(location = 1) out vec2 outUv1;
@@ -20,5 +21,5 @@ void main() {
     outUv0 = inUv0;
     outUv1 = inUv1;
     outAlpha = inColor.a;
-    gl_Position = draw.lightViewProj * draw.model * vec4(inPosition, 1.0);
+    gl_Position = layer.lightViewProj * instanceModel * vec4(inPosition, 1.0);
 }

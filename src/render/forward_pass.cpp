@@ -60,10 +60,9 @@ void recordForwardPass(const vk::raii::CommandBuffer& cmd, const FrameTargets& t
                                                                : vk::CullModeFlagBits::eBack);
             cmd.setFrontFace(d.mirrored ? vk::FrontFace::eClockwise : vk::FrontFace::eCounterClockwise);
             cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *pipes.layout, 1, {d.material}, {});
-            cmd.pushConstants<DrawConstants>(*pipes.layout, vk::ShaderStageFlagBits::eVertex, 0, d.constants);
-            cmd.bindVertexBuffers(0, {d.vertices}, {vk::DeviceSize(0)});
+            cmd.bindVertexBuffers(0, {d.vertices, d.instances}, {vk::DeviceSize(0), vk::DeviceSize(0)});
             cmd.bindIndexBuffer(d.indices, 0, vk::IndexType::eUint32);
-            cmd.drawIndexed(d.indexCount, 1, 0, 0, 0);
+            cmd.drawIndexed(d.indexCount, d.instanceCount, 0, 0, d.firstInstance);
         }
     };
     // Opaque and masked first, then the sky only where they left the cleared depth (its viewport

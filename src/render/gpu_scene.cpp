@@ -293,9 +293,49 @@ GpuScene uploadScene(gpu::Context& ctx, const Pipelines& pipelines, const Defaul
     gpuScene.deform.prepare(ctx, pipelines, scene, [&](size_t mi, size_t mesh, size_t prim) -> const DeformBuffers& {
         return gpuScene.models[mi]->deform[mesh][prim];
     });
+    size_t maxInstances = 0;  // every visible instance of every primitive, the most a frame draws
+    for (const PlacedModel& placed : scene.models)
+        for (const MeshInstance& inst : placed.model.instances)
+            maxInstances += placed.model.meshes[size_t(inst.mesh)].primitives.size();
+    gpuScene.instances = gpu::createHostBuffer(ctx, std::max<size_t>(maxInstances, 1) * sizeof(DrawConstants),
+                                               vk::BufferUsageFlagBits::eVertexBuffer);
     refreshScene(gpuScene, scene);
     return gpuScene;
 }
+
+namespace {
+
+// Whether `next` can be one more instance of the instanced draw `d`: the same primitive, material
+// and state, drawn rigidly and not blended (blended draws are sorted one by one each frame).
+bool sameInstancedDraw(const Draw& d, const Draw& next) {
+    return !d.blend && !next.blend && !d.deformed && !next.deformed && d.vertices == next.vertices &&
+           d.indices == next.indices && d.indexCount == next.indexCount && d.material == next.material &&
+           d.masked == next.masked && d.doubleSided == next.doubleSided && d.mirrored == next.mirrored &&
+           d.topology == next.topology && !d.facingPerVertex && !next.facingPerVertex;
+}
+
+// Writes every draw's DrawConstants into the instance buffer and folds runs of draws that differ
+// only in them into instanced draws (the order of what is drawn is unchanged).
+void mergeInstancedDraws(GpuScene& gpuScene) {
+    auto* out = static_cast<DrawConstants*>(gpuScene.instances.mapped);
+    PBR_CHECK(gpuScene.draws.size() * sizeof(DrawConstants) <= gpuScene.instances.size,
+              "refreshScene: more draws than the instance buffer holds");
+    std::vector<Draw> merged;
+    for (size_t i = 0; i < gpuScene.draws.size(); ++i) {
+        Draw d = gpuScene.draws[i];
+        out[i] = d.constants;
+        d.instances = *gpuScene.instances.buffer;
+        d.firstInstance = uint32_t(i);
+        if (!merged.empty() && sameInstancedDraw(merged.back(), d))
+            ++merged.back().instanceCount;
+        else
+            merged.push_back(d);
+    }
+    for (Draw& d : merged) d.instanceConstants = {out + d.firstInstance, d.instanceCount};
+    gpuScene.draws = std::move(merged);
+}
+
+}  // namespace
 
 void refreshScene(GpuScene& gpuScene, const LoadedScene& scene) {
     for (size_t i = 0; i < gpuScene.materials.size(); ++i) {
@@ -349,6 +389,7 @@ void refreshScene(GpuScene& gpuScene, const LoadedScene& scene) {
         }
     }
     std::stable_partition(gpuScene.draws.begin(), gpuScene.draws.end(), [](const Draw& d) { return !d.blend; });
+    mergeInstancedDraws(gpuScene);
 }
 
 }  // namespace pbr

@@ -27,7 +27,14 @@ struct Draw {
     vk::Buffer indices;
     uint32_t indexCount = 0;
     vk::DescriptorSet material;
-    DrawConstants constants;
+    DrawConstants constants;  // of the first instance; GpuScene::instances holds each instance's
+    // One instanced draw of `instanceCount` instances whose DrawConstants are elements
+    // firstInstance… of `instances` (vertex binding 1): instances of one primitive that share
+    // every other field, as EXT_mesh_gpu_instancing makes them, draw once.
+    vk::Buffer instances;
+    uint32_t firstInstance = 0;
+    uint32_t instanceCount = 1;
+    std::span<const DrawConstants> instanceConstants;  // those elements, as written (mapped memory)
     bool blend = false;
     bool masked = false;  // alpha mask: the shadow pass must test the base colour's alpha
     bool doubleSided = false;
@@ -69,6 +76,7 @@ struct GpuScene {
     std::vector<vk::raii::DescriptorSet> materialSets;
     GpuDeform deform;         // pose buffer and set-2 descriptor sets of deformed draws
     std::vector<Draw> draws;  // opaque and masked first, then blended (unsorted); set by refreshScene
+    gpu::Buffer instances;    // DrawConstants per drawn instance, in draw order; rewritten by refreshScene
     size_t triangles = 0;
     size_t textures = 0;        // distinct textures the scene samples
     size_t textureUploads = 0;  // textures uploaded for this scene (0 when all were shared)

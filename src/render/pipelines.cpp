@@ -70,6 +70,21 @@ vk::raii::DescriptorSetLayout deformSetLayout(const vk::raii::Device& device) {
     return device.createDescriptorSetLayout({.bindingCount = uint32_t(bindings.size()), .pBindings = bindings.data()});
 }
 
+}  // namespace
+
+vk::VertexInputBindingDescription instanceBinding() {
+    return {1, sizeof(DrawConstants), vk::VertexInputRate::eInstance};
+}
+
+std::vector<vk::VertexInputAttributeDescription> instanceAttributes(bool withNormalMatrix) {
+    std::vector<vk::VertexInputAttributeDescription> attributes;
+    for (uint32_t column = 0; column < (withNormalMatrix ? 8u : 4u); ++column)
+        attributes.push_back({6 + column, 1, vk::Format::eR32G32B32A32Sfloat, uint32_t(column * sizeof(glm::vec4))});
+    return attributes;
+}
+
+namespace {
+
 std::vector<vk::VertexInputAttributeDescription> vertexAttributes() {
     return {{0, 0, vk::Format::eR32G32B32Sfloat, uint32_t(offsetof(Vertex, position))},
             {1, 0, vk::Format::eR32G32B32Sfloat, uint32_t(offsetof(Vertex, normal))},
@@ -85,8 +100,9 @@ gpu::GraphicsPipelineDesc forwardDesc(vk::PipelineLayout layout, vk::SampleCount
     desc.vertexSpirv = vertexSpirv;
     desc.fragmentSpirv = pbr_frag_spv;
     desc.layout = layout;
-    desc.bindings = {{0, sizeof(Vertex), vk::VertexInputRate::eVertex}};
+    desc.bindings = {{0, sizeof(Vertex), vk::VertexInputRate::eVertex}, instanceBinding()};
     desc.attributes = vertexAttributes();
+    for (const auto& a : instanceAttributes(true)) desc.attributes.push_back(a);
     desc.colorFormat = kColorFormat;
     desc.depthFormat = kDepthFormat;
     desc.samples = samples;

@@ -24,13 +24,19 @@ struct Bindings {
     static constexpr uint32_t kTextureSlots = shader::kTextureSlotCount;
 };
 
-// Push constants of pbr.vert.
+// Per-instance vertex data (binding 1, input rate instance) of pbr.vert and pbr_deformed.vert at
+// locations 6–13; the shadow pass's vertex shaders read `model` only.
 struct DrawConstants {
     glm::mat4 model;
     glm::mat4 normalMatrix;  // inverse-transpose 3x3; [3][3] = sign of det(model); [3][0] = 1:
                              // facing per vertex (Draw::facingPerVertex)
 };
-static_assert(sizeof(DrawConstants) == 128, "must fit the 128-byte push-constant minimum");
+static_assert(sizeof(DrawConstants) == 128, "two std140 mat4s, as the vertex shaders read them");
+
+// Vertex binding 1 (one DrawConstants per instance) and its attributes: the model matrix at
+// locations 6–9, the normal matrix at 10–13 when `withNormalMatrix`.
+vk::VertexInputBindingDescription instanceBinding();
+std::vector<vk::VertexInputAttributeDescription> instanceAttributes(bool withNormalMatrix);
 
 constexpr vk::Format kColorFormat = vk::Format::eR32G32B32A32Sfloat;
 constexpr vk::Format kDepthFormat = vk::Format::eD32Sfloat;

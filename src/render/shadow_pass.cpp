@@ -28,7 +28,8 @@ std::vector<std::byte> contentKey(std::span<const Draw> draws, std::span<const s
         append(static_cast<VkBuffer>(d.vertices));
         append(static_cast<VkBuffer>(d.indices));
         append(d.indexCount);
-        append(d.constants.model);
+        append(d.instanceCount);
+        for (const DrawConstants& instance : d.instanceConstants) append(instance.model);
         if (d.deformed) append(d.deform.poseHash);  // the joint matrices and weights of the slice
     }
     append(views.size());  // non-empty even without views: the placeholder is a content too
@@ -44,11 +45,12 @@ gpu::GraphicsPipelineDesc depthOnly(vk::PipelineLayout layout) {
     gpu::GraphicsPipelineDesc desc;
     desc.vertexSpirv = shadow_vert_spv;
     desc.layout = layout;
-    desc.bindings = {{0, sizeof(Vertex), vk::VertexInputRate::eVertex}};
+    desc.bindings = {{0, sizeof(Vertex), vk::VertexInputRate::eVertex}, instanceBinding()};
     desc.attributes = {{0, 0, vk::Format::eR32G32B32Sfloat, uint32_t(offsetof(Vertex, position))},
                        {3, 0, vk::Format::eR32G32Sfloat, uint32_t(offsetof(Vertex, uv0))},
                        {4, 0, vk::Format::eR32G32Sfloat, uint32_t(offsetof(Vertex, uv1))},
                        {5, 0, vk::Format::eR32G32B32A32Sfloat, uint32_t(offsetof(Vertex, color))}};
+    for (const auto& a : instanceAttributes(false)) desc.attributes.push_back(a);
     desc.colorFormat = vk::Format::eUndefined;
     desc.depthFormat = kShadowFormat;
     // Both faces cast: open and single-sided meshes still block light, and the bias, not the
@@ -156,11 +158,11 @@ void ShadowMaps::render(gpu::Context& ctx, ShadowPipelines* pipes, vk::PipelineL
                         cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, layout, 2, {d.deform.set},
                                                {d.deform.poseOffset});
                     if (d.masked) cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, layout, 1, {d.material}, {});
-                    const DrawConstants constants{d.constants.model, views[size_t(layer)].viewProj};
-                    cmd.pushConstants<DrawConstants>(layout, vk::ShaderStageFlagBits::eVertex, 0, constants);
-                    cmd.bindVertexBuffers(0, {d.vertices}, {vk::DeviceSize(0)});
+                    cmd.pushConstants<glm::mat4>(layout, vk::ShaderStageFlagBits::eVertex, 0,
+                                                 views[size_t(layer)].viewProj);
+                    cmd.bindVertexBuffers(0, {d.vertices, d.instances}, {vk::DeviceSize(0), vk::DeviceSize(0)});
                     cmd.bindIndexBuffer(d.indices, 0, vk::IndexType::eUint32);
-                    cmd.drawIndexed(d.indexCount, 1, 0, 0, 0);
+                    cmd.drawIndexed(d.indexCount, d.instanceCount, 0, 0, d.firstInstance);
                 }
             }
             cmd.endRendering();

@@ -18,7 +18,8 @@ namespace pbr {
 constexpr vk::Format kShadowFormat = vk::Format::eD32Sfloat;
 
 // Depth-only pipelines, built on the forward pass's layout so the masked one reads the material
-// set. Push constants reuse DrawConstants' 128 bytes as {model, light view-projection}. The
+// set. The push constant is the layer's light view-projection; each instance's model matrix comes
+// from the draw's instance buffer (vertex binding 1). The
 // masked one is built on first use: pipeline creation JIT-compiles on lavapipe (~20 ms), and
 // most scenes have no alpha-masked material.
 class ShadowPipelines {
