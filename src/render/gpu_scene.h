@@ -27,7 +27,7 @@ struct Draw {
     vk::Buffer indices;
     uint32_t indexCount = 0;
     vk::DescriptorSet material;
-    DrawConstants constants;  // of the first instance; GpuScene::instances holds each instance's
+    DrawConstants constants;  // this draw's own instance; instanceConstants has all once merged
     // One instanced draw of `instanceCount` instances whose DrawConstants are elements
     // firstInstance… of `instances` (vertex binding 1): instances of one primitive that share
     // every other field, as EXT_mesh_gpu_instancing makes them, draw once.

@@ -147,7 +147,9 @@ Pipelines::Pipelines(const gpu::Context& ctx, vk::SampleCountFlagBits sampleCoun
     deformLayout = deformSetLayout(device);
     device_ = &device;
     const std::array setLayouts = {*frameLayout, *materialLayout, *deformLayout};
-    const vk::PushConstantRange push{.stageFlags = Stage::eVertex, .offset = 0, .size = sizeof(DrawConstants)};
+    // The shadow pass's light view-projection (shadow.vert); the forward pass takes its matrices
+    // per instance (instanceBinding).
+    const vk::PushConstantRange push{.stageFlags = Stage::eVertex, .offset = 0, .size = sizeof(glm::mat4)};
     layout = device.createPipelineLayout({.setLayoutCount = uint32_t(setLayouts.size()),
                                           .pSetLayouts = setLayouts.data(),
                                           .pushConstantRangeCount = 1,

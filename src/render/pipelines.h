@@ -31,7 +31,7 @@ struct DrawConstants {
     glm::mat4 normalMatrix;  // inverse-transpose 3x3; [3][3] = sign of det(model); [3][0] = 1:
                              // facing per vertex (Draw::facingPerVertex)
 };
-static_assert(sizeof(DrawConstants) == 128, "two std140 mat4s, as the vertex shaders read them");
+static_assert(sizeof(DrawConstants) == 128, "eight vec4 instance attributes, tightly packed");
 
 // Vertex binding 1 (one DrawConstants per instance) and its attributes: the model matrix at
 // locations 6–9, the normal matrix at 10–13 when `withNormalMatrix`.
