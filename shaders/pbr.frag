@@ -5,6 +5,7 @@
 #include "shared/ibl.glsl"
 #include "shared/material_layers.h"
 #include "shared/shading_terms.glsl"
+#include "shared/transmission.h"
 
 layout(location = 0) in vec3 inWorldPos;
 layout(location = 1) in vec3 inNormal;
@@ -13,6 +14,7 @@ layout(location = 3) in vec2 inUv0;
 layout(location = 4) in vec2 inUv1;
 layout(location = 5) in vec4 inColor;
 layout(location = 6) flat in vec2 inFacing;  // x facing sign (skinned mirroring), y 1: cull here
+layout(location = 7) flat in float inThicknessScale;
 
 layout(set = 0, binding = kBindingFrameUniforms) uniform Frame { FrameUniforms frame; };
 layout(set = 0, binding = kBindingEnvironment) uniform samplerCube environmentMap;
@@ -22,6 +24,7 @@ layout(std430, set = 0, binding = kBindingLights) readonly buffer Lights { GpuLi
 layout(set = 0, binding = kBindingShadowMap) uniform sampler2DArrayShadow shadowMap;
 layout(std430, set = 0, binding = kBindingShadowViews) readonly buffer ShadowViews { ShadowView shadowViews[]; };
 #include "shared/shadows.glsl"
+layout(set = 0, binding = kBindingBackdrop) uniform sampler2D backdrop;  // frame.backdrop.x mips
 layout(set = 1, binding = kBindingMaterialUniforms) uniform Material { MaterialUniforms material; };
 layout(set = 1, binding = kBindingMaterialTextures) uniform sampler2D textures[kTextureSlotCount];
 
@@ -74,6 +77,16 @@ vec3 anisotropicBentNormal(vec3 n, vec3 v, vec3 t, vec3 b, float anisotropy, flo
     bend *= bend;
     bend *= bend;
     return normalize(mix(bent, n, bend));
+}
+
+// The opaque scene behind a transmissive surface where a ray leaving it at world point p meets
+// it on screen, as blurred as a lobe of `roughness` (transmission.h): the Sample Viewer's mip
+// log2(size) · roughness, so that roughness 1 reads the 1×1 mip, the scene's mean.
+vec3 backdropRadiance(vec3 p, float roughness) {
+    vec4 clip = frame.viewProj * vec4(p, 1.0);
+    vec2 uv = clip.xy / max(clip.w, 1e-6) * 0.5 + 0.5;
+    float lod = min(frame.backdrop.y * roughness, frame.backdrop.x - 1.0);
+    return textureLod(backdrop, uv, lod).rgb;
 }
 
 // A row of the BRDF table (shaders/brdf_lut.comp): split-sum (A, B) and the sheen albedo.
@@ -142,6 +155,16 @@ void main() {
     float coatPasses = clearcoatScaling(s.clearcoat, layered.clearcoatAlbedoV);
     float basePasses = coatPasses * (sheen ? sheenScaling(s.sheenColor, layered.sheenAlbedoV) : 1.0);
 
+    // KHR_materials_transmission (shared/transmission.h): the dielectric's diffuse becomes the
+    // light that passes through the surface — the backdrop behind it, and lights behind it.
+    float ior = material.layers.x;
+    bool transmissive = s.transmission > 0.0 && !s.unlit && frame.backdrop.x > 0.0;
+    vec3 transmissionRay = transmissive ? volumeTransmissionRay(n, v, s.thickness, ior) : vec3(0.0);
+    // What the interface's (1 − F) is multiplied by: the dielectric's base colour through the volume.
+    vec3 transmissionTint = (1.0 - s.metallic) * s.baseColor *
+                            volumeTransmittance(s.attenuationColor, s.inverseAttenuationDistance, length(transmissionRay));
+    vec3 directTransmission = vec3(0.0);
+
     vec3 directDiffuse = vec3(0.0), directSpecular = vec3(0.0), directSheen = vec3(0.0), directCoat = vec3(0.0);
     vec3 firstF = vec3(0.0);
     float firstD = 0.0, firstG = 0.0, firstShadow = 1.0;
@@ -153,6 +176,16 @@ void main() {
         // a shadow (the depth test would agree), without them the thesis's shading is kept.
         bool selfShadowed = lights[i].cone.w >= 0.0 && dot(s.ng, l) <= 0.0;
         if (selfShadowed && i == 0) firstShadow = 0.0;
+        if (transmissive) {  // seen from where the ray leaves the volume (the surface if thin)
+            vec3 lt;
+            vec3 behind = incidentLight(lights[i], inWorldPos + transmissionRay, lt);
+            if (dot(n, lt) < 0.0 && maxComponent(behind) > 0.0) {
+                vec3 towardLight = dot(s.ng, lt) < 0.0 ? -s.ng : s.ng;  // transmissive draws cast no shadow
+                float seen = shadowVisibility(lights[i], inWorldPos, towardLight, lt, frame.shadow.x, frame.shadow.y);
+                directTransmission +=
+                    punctualTransmission(n, v, lt, roughness, ior, f0, f90, transmissionTint) * behind * (seen * basePasses);
+            }
+        }
         if (NoL <= 0.0 && (s.clearcoat <= 0.0 || dot(s.clearcoatNormal, l) <= 0.0)) continue;
         if (i == 0 && NoL > 0.0) {
             vec3 h = normalize(l + v);
@@ -215,12 +248,24 @@ void main() {
         iblSpecular *= specularVisibility;
     }
     vec3 ambient = frame.shading.x * s.baseColor * s.occlusion * basePasses;
+    vec3 transmitted = vec3(0.0);
+    if (transmissive) {
+        // The lobe's directional albedo E = F0·A + f90·B is reflected; 1 − E passes on.
+        vec2 ab = brdfTable(NoV, roughness).rg;
+        vec3 albedo = f0 * ab.x + f90 * ab.y;
+        vec3 throughBackdrop = (vec3(1.0) - albedo) * transmissionTint *
+                               backdropRadiance(inWorldPos + transmissionRay, transmissionRoughness(roughness, ior)) * basePasses;
+        transmitted = s.transmission * (directTransmission + throughBackdrop);
+        directDiffuse *= 1.0 - s.transmission;
+        iblDiffuse *= 1.0 - s.transmission;
+        ambient *= 1.0 - s.transmission;
+    }
     vec3 emissive = s.emissive;
     // Points and lines without normals (layers.y 2): base colour + emissive, as glTF recommends.
     vec3 unlitColor = material.layers.y > 1.5 ? s.baseColor + s.emissive : s.baseColor;
     if (s.unlit) {  // KHR_materials_unlit: the base colour is the result; nothing else applies
         directDiffuse = directSpecular = directSheen = directCoat = vec3(0.0);
-        iblDiffuse = iblSpecular = iblSheen = iblCoat = ambient = emissive = vec3(0.0);
+        iblDiffuse = iblSpecular = iblSheen = iblCoat = ambient = emissive = transmitted = vec3(0.0);
     }
     vec3 allSpecular = directSpecular + directSheen + directCoat + iblSpecular + iblSheen + iblCoat;
     vec3 direct = directDiffuse + directSpecular + directSheen + directCoat;
@@ -250,13 +295,14 @@ void main() {
         case kViewAmbient: color = ambient; break;
         case kViewClearcoat: color = directCoat + iblCoat; break;
         case kViewSheen: color = directSheen + iblSheen; break;
+        case kViewTransmission: color = transmitted; break;
         case kViewAnisotropy: color = s.anisotropy > 0.0 ? s.anisotropicT * 0.5 + 0.5 : vec3(0.0); break;
         case kViewDepth: {
             float dist = length(frame.cameraPos.xyz - inWorldPos);
             color = vec3(clamp((dist - frame.depthRange.x) / (frame.depthRange.y - frame.depthRange.x), 0.0, 1.0));
             break;
         }
-        default: color = s.unlit ? unlitColor : direct + ibl + ambient + emissive; break;
+        default: color = s.unlit ? unlitColor : direct + ibl + ambient + emissive + transmitted; break;
     }
     // Premultiplied alpha, so blending is "over" and the EXR stores associated alpha.
     outColor = vec4(color * alpha, alpha);

@@ -27,6 +27,8 @@ layout(location = 3) out vec2 outUv0;
 layout(location = 4) out vec2 outUv1;
 layout(location = 5) out vec4 outColor;
 layout(location = 6) flat out vec2 outFacing;  // x facing sign, y 1: cull in the fragment shader
+// The model's scale, |det|^(1/3) of its 3x3: KHR_materials_volume's thickness is in model units.
+layout(location = 7) flat out float outThicknessScale;
 
 void main() {
     const uint v = uint(gl_VertexIndex);
@@ -47,6 +49,7 @@ void main() {
     // Flagged draws (the CPU saw a mirroring joint) are drawn without culling; the fragment
     // shader culls and orients by gl_FrontFacing flipped where the provoking vertex is mirrored.
     outFacing = instanceNormalMatrix[3][0] != 0.0 ? vec2(skinSign, 1.0) : vec2(1.0, 0.0);
+    outThicknessScale = pow(abs(determinant(mat3(instanceModel))), 1.0 / 3.0);
     gl_Position = frame.viewProj * world;
     gl_PointSize = 1.0;  // POINTS are 1 px (glTF's recommendation); undefined unless written
 }

@@ -16,9 +16,10 @@ PBR_CONST int kBindingBrdfLut = 3;       // split-sum (A, B) table
 PBR_CONST int kBindingLights = 4;        // storage buffer of GpuLight, FrameUniforms.modes.z of them
 PBR_CONST int kBindingShadowMap = 5;     // depth array, one layer per shadow view (compare sampler)
 PBR_CONST int kBindingShadowViews = 6;   // storage buffer of ShadowView, one per layer
+PBR_CONST int kBindingBackdrop = 7;      // the opaque scene behind transmissive surfaces, with mips
 PBR_CONST int kBindingMaterialUniforms = 0;
 PBR_CONST int kBindingMaterialTextures = 1;  // array of kTextureSlotCount
-PBR_CONST int kTextureSlotCount = 13;
+PBR_CONST int kTextureSlotCount = 15;
 // IBL pre-computation (compute): source cube and target storage image.
 PBR_CONST int kBindingPrefilterSource = 0;
 PBR_CONST int kBindingPrefilterTarget = 1;
@@ -64,6 +65,7 @@ struct FrameUniforms {
     vec4 background;    // linear RGBA for a colour background
     vec4 depthRange;    // x near, y far (depth view)
     vec4 shadow;        // x PCF radius in texels, y shadow-map size in texels, zw unused
+    vec4 backdrop;      // x mip levels of kBindingBackdrop (0: none bound), y log2 of its larger side
     vec4 sh[9];         // irradiance SH, pre-convolved: E(n)/π = Σ sh[i] Y_i(n)
 };
 
@@ -85,6 +87,8 @@ PBR_CONST int kTexSheenRoughness = 9;      // .a × sheen roughness
 PBR_CONST int kTexSpecular = 10;           // .a × specular factor
 PBR_CONST int kTexSpecularColor = 11;      // .rgb (sRGB) × specular colour
 PBR_CONST int kTexAnisotropy = 12;         // .rg direction (tangent space, [-1, 1]), .b × strength
+PBR_CONST int kTexTransmission = 13;       // .r × transmission factor
+PBR_CONST int kTexThickness = 14;          // .g × thickness factor
 
 struct MaterialUniforms {
     vec4 baseColorFactor;
@@ -99,6 +103,9 @@ struct MaterialUniforms {
     ivec4 texCoordC;      // UV set of clearcoat, clearcoat roughness, clearcoat normal, sheen colour
     ivec4 texCoordD;      // UV set of sheen roughness, specular, specular colour, anisotropy
     vec4 anisotropy;      // KHR_materials_anisotropy: x strength, y cos(rotation), z sin(rotation)
+    vec4 transmission;    // x transmission factor, y thickness factor, z 1 / attenuation distance (0: none)
+    vec4 attenuation;     // rgb attenuation colour (KHR_materials_volume)
+    ivec4 texCoordE;      // UV set of transmission, thickness; zw unused
     vec4 uvTransform[2 * kTextureSlotCount]; // per slot two rows of the 3x3 KHR_texture_transform matrix
 };
 

@@ -1,6 +1,7 @@
 // Reads a material at a fragment: factors × textures, the shading frames (normal map, and the
 // clearcoat's own normal map) and the KHR_materials_* layer parameters. GLSL only. The including
-// shader declares `material` (MaterialUniforms), `textures[]`, the vertex inputs (with `inFacing`)
+// shader declares `material` (MaterialUniforms), `textures[]`, the vertex inputs (with `inFacing`
+// and `inThicknessScale`)
 // and `brdfLut`.
 #ifndef PBR_MATERIAL_SURFACE_GLSL
 #define PBR_MATERIAL_SURFACE_GLSL
@@ -40,6 +41,10 @@ struct Surface {
     float anisotropy;      // 0 without the extension or without a tangent frame
     vec3 anisotropicT;     // unit, ⟂ n (zero when anisotropy is 0)
     vec3 anisotropicB;
+    float transmission;    // KHR_materials_transmission factor × texture (0: opaque)
+    float thickness;       // KHR_materials_volume, world units (0: thin-walled)
+    vec3 attenuationColor;
+    float inverseAttenuationDistance;  // 0: no absorption
 };
 
 // A tangent-space normal-map texel of `slot` in the frame (t, b, n), its xy scaled by `scale`.
@@ -67,6 +72,18 @@ void readLayers(inout Surface s) {
     s.sheenRoughness = material.sheen.w;
     if (hasTexture(kTexSheenRoughness)) s.sheenRoughness *= sampleSlot(kTexSheenRoughness, material.texCoordD.x).a;
     s.sheenRoughness = clamp(s.sheenRoughness, 0.0, 1.0);
+}
+
+// KHR_materials_transmission and KHR_materials_volume. The thickness is given in the model's
+// units: the vertex shader passes the model's scale (inThicknessScale).
+void readTransmission(inout Surface s) {
+    s.transmission = material.transmission.x;
+    if (hasTexture(kTexTransmission)) s.transmission *= sampleSlot(kTexTransmission, material.texCoordE.x).r;
+    s.transmission = clamp(s.transmission, 0.0, 1.0);
+    s.thickness = material.transmission.y * inThicknessScale;
+    if (hasTexture(kTexThickness)) s.thickness *= sampleSlot(kTexThickness, material.texCoordE.y).g;
+    s.attenuationColor = material.attenuation.rgb;
+    s.inverseAttenuationDistance = material.transmission.z;
 }
 
 // KHR_materials_anisotropy: the direction (texture .rg in tangent space, else the tangent),
@@ -137,6 +154,7 @@ Surface readSurface() {
     if (hasTexture(kTexNormal) && frame)
         s.n = mappedNormal(kTexNormal, material.texCoordA.z, material.params.z, mat3(s.tangent, b, n), s.normalLength);
     readLayers(s);
+    readTransmission(s);
     readAnisotropy(s, frame, mat3(s.tangent, b, n));
     if (s.clearcoat > 0.0 && hasTexture(kTexClearcoatNormal) && frame) {
         float unused;

@@ -100,6 +100,20 @@ void readAnisotropy(const ExtensionReader& r, TextureSlotBuilder& slots, Materia
     out.anisotropy.texture = r.texture(slots, "anisotropyTexture");
 }
 
+void readTransmission(const ExtensionReader& r, TextureSlotBuilder& slots, Material& out) {
+    out.transmission.factor = r.number("transmissionFactor", 0.0f, 0.0f, 1.0f);
+    out.transmission.texture = r.texture(slots, "transmissionTexture");
+}
+
+void readVolume(const ExtensionReader& r, TextureSlotBuilder& slots, Material& out) {
+    out.volume.thicknessFactor = r.number("thicknessFactor", 0.0f, 0.0f, kNoLimit);
+    out.volume.thicknessTexture = r.texture(slots, "thicknessTexture");
+    // The schema's exclusiveMinimum 0: a zero distance would absorb everything at once.
+    out.volume.attenuationDistance = r.number("attenuationDistance", kNoLimit, 0.0f, kNoLimit);
+    if (out.volume.attenuationDistance == 0.0f) r.reject("attenuationDistance", "is 0; expected a number > 0");
+    out.volume.attenuationColor = r.color("attenuationColor", glm::vec3(1.0f), 1.0f);
+}
+
 }  // namespace
 
 void readMaterialExtensions(const Context& ctx, const tinygltf::Material& m, const std::string& where,
@@ -115,6 +129,8 @@ void readMaterialExtensions(const Context& ctx, const tinygltf::Material& m, con
         else if (name == "KHR_materials_clearcoat") readClearcoat(r, slots, out);
         else if (name == "KHR_materials_sheen") readSheen(r, slots, out);
         else if (name == "KHR_materials_anisotropy") readAnisotropy(r, slots, out);
+        else if (name == "KHR_materials_transmission") readTransmission(r, slots, out);
+        else if (name == "KHR_materials_volume") readVolume(r, slots, out);
     }
 }
 

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -105,6 +106,17 @@ struct Material {
         float rotation = 0.0f;  // radians, counter-clockwise from the tangent
         TextureSlot texture;    // .rg direction in [-1, 1] (tangent space), .b strength
     } anisotropy;
+    struct Transmission {  // KHR_materials_transmission: the dielectric's diffuse becomes refraction
+        float factor = 0.0f;
+        TextureSlot texture;  // .r × factor
+    } transmission;
+    struct Volume {  // KHR_materials_volume: a refracting, absorbing interior (with transmission)
+        float thicknessFactor = 0.0f;  // model-space thickness; 0 = thin-walled
+        TextureSlot thicknessTexture;  // .g × thickness factor
+        float attenuationDistance = std::numeric_limits<float>::infinity();  // no absorption
+        glm::vec3 attenuationColor{1.0f};  // what remains of white light after attenuationDistance
+    } volume;
+    bool transmissive() const { return transmission.factor > 0.0f; }
 };
 
 // JOINTS_n/WEIGHTS_n of a skinned primitive: `sets` groups of four influences per vertex

@@ -1,5 +1,7 @@
 #include "cli/model_summary.h"
 
+#include <cmath>
+
 namespace pbr::cli {
 namespace {
 
@@ -10,6 +12,8 @@ nlohmann::json materialLayers(const Material& m) {
     if (m.clearcoat.factor > 0.0f) layers.push_back("clearcoat");
     if (m.sheen.colorFactor != glm::vec3(0.0f)) layers.push_back("sheen");
     if (m.anisotropy.strength > 0.0f || m.anisotropy.texture.present()) layers.push_back("anisotropy");
+    if (m.transmissive()) layers.push_back("transmission");
+    if (m.volume.thicknessFactor > 0.0f || std::isfinite(m.volume.attenuationDistance)) layers.push_back("volume");
     if (m.specular.factor != 1.0f || m.specular.colorFactor != glm::vec3(1.0f) || m.specular.texture.present() ||
         m.specular.colorTexture.present())
         layers.push_back("specular");

@@ -42,6 +42,10 @@ vk::raii::DescriptorSetLayout frameSetLayout(const vk::raii::Device& device) {
         vk::DescriptorSetLayoutBinding{.binding = Bindings::kShadowViews,
                                        .descriptorType = vk::DescriptorType::eStorageBuffer,
                                        .descriptorCount = 1,
+                                       .stageFlags = Stage::eFragment},
+        vk::DescriptorSetLayoutBinding{.binding = Bindings::kBackdrop,
+                                       .descriptorType = vk::DescriptorType::eCombinedImageSampler,
+                                       .descriptorCount = 1,
                                        .stageFlags = Stage::eFragment}};
     return device.createDescriptorSetLayout({.bindingCount = uint32_t(bindings.size()), .pBindings = bindings.data()});
 }

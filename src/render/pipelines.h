@@ -19,6 +19,7 @@ struct Bindings {
     static constexpr uint32_t kLights = shader::kBindingLights;
     static constexpr uint32_t kShadowMap = shader::kBindingShadowMap;
     static constexpr uint32_t kShadowViews = shader::kBindingShadowViews;
+    static constexpr uint32_t kBackdrop = shader::kBindingBackdrop;
     static constexpr uint32_t kMaterialUniforms = shader::kBindingMaterialUniforms;  // set 1
     static constexpr uint32_t kMaterialTextures = shader::kBindingMaterialTextures;
     static constexpr uint32_t kTextureSlots = shader::kTextureSlotCount;

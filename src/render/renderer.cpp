@@ -18,6 +18,7 @@
 #include "render/pipelines.h"
 #include "render/shadow_pass.h"
 #include "render/supersample.h"
+#include "render/transmission_backdrop.h"
 #include "scene/camera.h"
 #include "scene/frame_lights.h"
 #include "scene/shadow_views.h"
@@ -25,7 +26,7 @@
 
 namespace pbr {
 
-static_assert(sizeof(shader::FrameUniforms) == 2 * 64 + 8 * 16 + 9 * 16, "std140 layout of FrameUniforms");
+static_assert(sizeof(shader::FrameUniforms) == 2 * 64 + 9 * 16 + 9 * 16, "std140 layout of FrameUniforms");
 static_assert(sizeof(shader::GpuLight) == 64, "std430 layout of GpuLight");
 
 struct Renderer::Impl {
@@ -58,12 +59,14 @@ struct Renderer::Impl {
     std::optional<gpu::Image> brdfLut;
     std::optional<GpuEnvironment> environment;  // the last one, reused while unchanged
     std::optional<FrameTargets> targets;
+    std::optional<TransmissionBackdrop> backdrop;  // of the targets' extent, once a draw is transmissive
     gpu::Buffer frameUniforms;
     gpu::Buffer lightBuffer;  // the frame's lights; grows to the largest list seen
     vk::raii::DescriptorPool framePool = nullptr;
     std::optional<vk::raii::DescriptorSets> frameSets;
     // What frameSets point at.
-    std::tuple<const GpuEnvironment*, const Pipelines*, const gpu::Image*, vk::Buffer, vk::ImageView> frameSetFor{};
+    std::tuple<const GpuEnvironment*, const Pipelines*, const gpu::Image*, vk::Buffer, vk::ImageView, vk::ImageView>
+        frameSetFor{};
     std::array<gpu::Buffer, kSlots> readback;
     std::array<std::vector<float>, kSlots> supersampled;  // filtered frames of supersampled renders
     // The uploaded scene (for LoadedScene::contentId == uploadedId) and the device models it uses.
@@ -80,6 +83,8 @@ struct Renderer::Impl {
     void prepareEnvironment(const LoadedScene& loaded, RenderStats& stats);
     const GpuScene& prepareScene(const LoadedScene& loaded, const Pipelines& pipes, RenderStats& stats);
     vk::DescriptorSet frameSet(const Pipelines& pipes, const gpu::Image& lut);
+    // The backdrop of transmissive draws at the targets' size, or null when no draw is transmissive.
+    const TransmissionBackdrop* backdropFor(std::span<const Draw> draws);
     // Writes the frame's lights into lightBuffer (growing it), renders their shadow maps from
     // `draws`, and returns how many lights there are.
     int prepareLights(const LoadedScene& loaded, const Pipelines& pipes, std::span<const Draw> draws,
@@ -104,17 +109,18 @@ struct Renderer::Impl {
 
 namespace {
 
-// True when a visible model has a material with a clearcoat or a sheen: their albedos are in the table.
+// True when a visible model has a material with a clearcoat, a sheen or transmission: their
+// albedos are in the table.
 bool hasLayeredMaterial(const LoadedScene& loaded) {
     for (const PlacedModel& placed : loaded.models)
         if (placed.visible)
             for (const Material& m : placed.model.materials)
-                if (m.clearcoat.factor > 0.0f || m.sheen.colorFactor != glm::vec3(0.0f)) return true;
+                if (m.clearcoat.factor > 0.0f || m.sheen.colorFactor != glm::vec3(0.0f) || m.transmissive()) return true;
     return false;
 }
 
 // The BRDF table (split-sum A, B and the sheen albedo) is read by split-sum IBL, by the
-// multiple-scattering compensation and by the clearcoat and sheen layers.
+// multiple-scattering compensation and by the clearcoat, sheen and transmission layers.
 bool needsBrdfTable(const LoadedScene& loaded) {
     const RenderSettings& r = loaded.scene.render;
     return r.ibl == IblMode::SplitSum || r.multipleScattering || hasLayeredMaterial(loaded);
@@ -239,12 +245,13 @@ const GpuScene& Renderer::Impl::prepareScene(const LoadedScene& loaded, const Pi
 
 vk::DescriptorSet Renderer::Impl::frameSet(const Pipelines& pipes, const gpu::Image& lutImage) {
     const GpuEnvironment& env = *environment;
-    const auto wanted = std::tuple{&env, &pipes, &lutImage, *lightBuffer.buffer, shadowMaps->view()};
+    const vk::ImageView backdropView = backdrop ? backdrop->view() : *defaults.white.view;
+    const auto wanted = std::tuple{&env, &pipes, &lutImage, *lightBuffer.buffer, shadowMaps->view(), backdropView};
     if (frameSets && frameSetFor == wanted) return *(*frameSets)[0];
     frameSets.reset();
     if (!*framePool) {
         const std::array sizes = {vk::DescriptorPoolSize{vk::DescriptorType::eUniformBuffer, 1},
-                                  vk::DescriptorPoolSize{vk::DescriptorType::eCombinedImageSampler, 4},
+                                  vk::DescriptorPoolSize{vk::DescriptorType::eCombinedImageSampler, 5},
                                   vk::DescriptorPoolSize{vk::DescriptorType::eStorageBuffer, 2}};
         framePool = ctx.device().createDescriptorPool({.flags = vk::DescriptorPoolCreateFlagBits::eFreeDescriptorSet,
                                                        .maxSets = 1,
@@ -272,6 +279,10 @@ vk::DescriptorSet Renderer::Impl::frameSet(const Pipelines& pipes, const gpu::Im
     const vk::DescriptorImageInfo lutInfo{.sampler = *defaults.clampSampler,
                                           .imageView = *lutImage.view,
                                           .imageLayout = vk::ImageLayout::eShaderReadOnlyOptimal};
+    // Without transmissive draws nothing samples the backdrop binding; a white texel fills it.
+    const vk::DescriptorImageInfo backdropInfo{.sampler = backdrop ? backdrop->sampler() : *defaults.clampSampler,
+                                               .imageView = backdropView,
+                                               .imageLayout = vk::ImageLayout::eShaderReadOnlyOptimal};
     ctx.device().updateDescriptorSets(
         {vk::WriteDescriptorSet{.dstSet = set, .dstBinding = Bindings::kFrameUniforms, .descriptorCount = 1,
                                 .descriptorType = vk::DescriptorType::eUniformBuffer, .pBufferInfo = &uboInfo},
@@ -286,7 +297,9 @@ vk::DescriptorSet Renderer::Impl::frameSet(const Pipelines& pipes, const gpu::Im
          vk::WriteDescriptorSet{.dstSet = set, .dstBinding = Bindings::kShadowMap, .descriptorCount = 1,
                                 .descriptorType = vk::DescriptorType::eCombinedImageSampler, .pImageInfo = &shadowInfo},
          vk::WriteDescriptorSet{.dstSet = set, .dstBinding = Bindings::kShadowViews, .descriptorCount = 1,
-                                .descriptorType = vk::DescriptorType::eStorageBuffer, .pBufferInfo = &shadowViewsInfo}},
+                                .descriptorType = vk::DescriptorType::eStorageBuffer, .pBufferInfo = &shadowViewsInfo},
+         vk::WriteDescriptorSet{.dstSet = set, .dstBinding = Bindings::kBackdrop, .descriptorCount = 1,
+                                .descriptorType = vk::DescriptorType::eCombinedImageSampler, .pImageInfo = &backdropInfo}},
         {});
     frameSetFor = wanted;
     return set;
@@ -332,20 +345,36 @@ const gpu::Buffer& Renderer::Impl::readbackFor(int slot, vk::Extent2D extent) {
     return buffer;
 }
 
+const TransmissionBackdrop* Renderer::Impl::backdropFor(std::span<const Draw> draws) {
+    if (std::none_of(draws.begin(), draws.end(), [](const Draw& d) { return d.transmissive; })) return nullptr;
+    if (!backdrop || backdrop->extent() != targets->extent) {
+        frameSets.reset();  // points at the old backdrop
+        backdrop.reset();
+        backdrop.emplace(ctx, targets->extent);
+    }
+    return &*backdrop;
+}
+
 void Renderer::Impl::renderView(const LoadedScene& loaded, const Pipelines& pipes,
                                 const shader::FrameUniforms& uniforms, DebugView view, std::span<const Draw> draws,
                                 int slot, RenderStats& stats) {
     const RenderSettings& r = loaded.scene.render;
     const gpu::Image& lutImage = needsBrdfTable(loaded) ? lut() : defaults.white;
+    const TransmissionBackdrop* backdropImage = backdropFor(draws);
     const vk::DescriptorSet set = frameSet(pipes, lutImage);
     const gpu::Buffer& target = readbackFor(slot, targets->extent);
     StageTimer renderTimer(stats, "render");
     shader::FrameUniforms viewUniforms = uniforms;
     viewUniforms.modes.y = int(view);
+    if (backdropImage) {
+        const vk::Extent2D e = backdropImage->extent();
+        viewUniforms.backdrop = {float(backdropImage->mipLevels()), std::log2(float(std::max(e.width, e.height))), 0.0f,
+                                 0.0f};
+    }
     std::memcpy(frameUniforms.mapped, &viewUniforms, sizeof viewUniforms);
     const FrameTargets& t = *targets;
     ctx.submitAndWait([&](const vk::raii::CommandBuffer& cmd) {
-        recordForwardPass(cmd, t, pipes, set, draws, r, *target.buffer);
+        recordForwardPass(cmd, t, pipes, set, draws, r, backdropImage, *target.buffer);
     });
 }
 

@@ -14,6 +14,10 @@ static_assert(sizeof(shader::ShadowView) == 80, "std430 layout of ShadowView");
 
 namespace {
 
+// Blended and transmissive surfaces let light through (no coloured or caustic shadows are
+// modelled); points and lines cast none.
+bool castsShadow(const Draw& d) { return !d.blend && !d.transmissive && d.topology == Topology::Triangles; }
+
 // The bytes that decide a shadow image's content; empty when it must be redrawn regardless.
 std::vector<std::byte> contentKey(std::span<const Draw> draws, std::span<const shader::ShadowView> views) {
     std::vector<std::byte> key;
@@ -23,7 +27,7 @@ std::vector<std::byte> contentKey(std::span<const Draw> draws, std::span<const s
     };
     for (const shader::ShadowView& view : views) append(view);
     for (const Draw& d : draws) {
-        if (d.blend || d.topology != Topology::Triangles) continue;
+        if (!castsShadow(d)) continue;
         if (d.masked) return {};
         append(static_cast<VkBuffer>(d.vertices));
         append(static_cast<VkBuffer>(d.indices));
@@ -148,8 +152,7 @@ void ShadowMaps::render(gpu::Context& ctx, ShadowPipelines* pipes, vk::PipelineL
                 cmd.setScissor(0, vk::Rect2D{{0, 0}, extent});
                 vk::Pipeline bound{};
                 for (const Draw& d : draws) {
-                    if (d.blend || d.topology != Topology::Triangles)
-                        continue;  // points and lines cast none
+                    if (!castsShadow(d)) continue;
                     const vk::Pipeline wanted = d.deformed ? pipes->deformed(d.masked)
                                                 : d.masked   ? pipes->masked()
                                                              : pipes->opaque();

@@ -43,8 +43,8 @@ struct MaterialOverride {
     // KHR_materials_* layers (docs/scene-format.md, Material overrides).
     std::optional<bool> unlit;
     std::optional<float> ior, specularFactor, clearcoatFactor, clearcoatRoughnessFactor, sheenRoughnessFactor,
-        anisotropyStrength;
-    std::optional<glm::vec3> specularColorFactor, sheenColorFactor;
+        anisotropyStrength, transmissionFactor, thicknessFactor, attenuationDistance;
+    std::optional<glm::vec3> specularColorFactor, sheenColorFactor, attenuationColor;
     // Texture replacements: resolved absolute paths of image files.
     std::optional<std::filesystem::path> baseColorTexture, metallicRoughnessTexture,
         normalTexture, occlusionTexture, emissiveTexture;
@@ -162,6 +162,7 @@ enum class DebugView {
     Clearcoat = shader::kViewClearcoat,
     Sheen = shader::kViewSheen,
     Anisotropy = shader::kViewAnisotropy,
+    Transmission = shader::kViewTransmission,
 };
 
 // render.quality: a bundle of defaults (docs/shading.md, Quality presets); keys given beside it win.

@@ -56,6 +56,10 @@ json materialFields(const MaterialOverride& m) {
     if (m.sheenColorFactor) j["sheenColor"] = vec(*m.sheenColorFactor);
     if (m.sheenRoughnessFactor) j["sheenRoughness"] = num(*m.sheenRoughnessFactor);
     if (m.anisotropyStrength) j["anisotropy"] = num(*m.anisotropyStrength);
+    if (m.transmissionFactor) j["transmission"] = num(*m.transmissionFactor);
+    if (m.thicknessFactor) j["thickness"] = num(*m.thicknessFactor);
+    if (m.attenuationColor) j["attenuationColor"] = vec(*m.attenuationColor);
+    if (m.attenuationDistance) j["attenuationDistance"] = num(*m.attenuationDistance);
     for (const auto& [key, slot] : MaterialOverride::textureOverrides(m))
         if (*slot) j[key] = slot->value().string();
     return j;

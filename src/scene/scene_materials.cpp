@@ -68,6 +68,10 @@ void applyFactors(Material& m, const MaterialOverride& o) {
     if (o.sheenColorFactor) m.sheen.colorFactor = *o.sheenColorFactor;
     if (o.sheenRoughnessFactor) m.sheen.roughnessFactor = *o.sheenRoughnessFactor;
     if (o.anisotropyStrength) m.anisotropy.strength = *o.anisotropyStrength;
+    if (o.transmissionFactor) m.transmission.factor = *o.transmissionFactor;
+    if (o.thicknessFactor) m.volume.thicknessFactor = *o.thicknessFactor;
+    if (o.attenuationColor) m.volume.attenuationColor = *o.attenuationColor;
+    if (o.attenuationDistance) m.volume.attenuationDistance = *o.attenuationDistance;
 }
 
 // The materials an override addresses: one by name or index, or all of them for the name "*".

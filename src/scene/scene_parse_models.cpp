@@ -25,7 +25,8 @@ const std::vector<std::string> kMaterialKeys = {
     "baseColorTexture", "metallicRoughnessTexture", "normalTexture", "occlusionTexture",
     "emissiveTexture", "unlit",          "ior",               "specular",
     "specularColor",  "clearcoat",       "clearcoatRoughness", "sheenColor",
-    "sheenRoughness", "anisotropy"};
+    "sheenRoughness", "anisotropy",      "transmission",      "thickness",
+    "attenuationColor", "attenuationDistance"};
 
 std::optional<glm::quat> parseRotation(Diagnostics& d, const json& v, const std::string& ptr) {
     if (v.is_array()) {
@@ -96,6 +97,10 @@ void parseMaterialFields(ParseContext& ctx, ObjectReader& r, MaterialOverride& m
     r.vec3("sheenColor", m.sheenColorFactor, kUnit);
     r.number("sheenRoughness", m.sheenRoughnessFactor, kUnit);
     r.number("anisotropy", m.anisotropyStrength, kUnit);
+    r.number("transmission", m.transmissionFactor, kUnit);
+    r.number("thickness", m.thicknessFactor, kNonNegative);
+    r.vec3("attenuationColor", m.attenuationColor, kUnit);
+    r.number("attenuationDistance", m.attenuationDistance, kPositive);
     if (const json* v = r.get("alphaMode")) {
         // glTF spells these in capitals; accept either spelling.
         json lowered = v->is_string() ? json(lowerCase(v->get<std::string>())) : *v;

@@ -1,6 +1,7 @@
-// KHR_materials_unlit, _ior, _specular, _clearcoat and _sheen → pbr::Material: values, texture
+// KHR_materials_unlit, _ior, _specular, _clearcoat, _sheen, _transmission and _volume → pbr::Material: values, texture
 // slots, defaults, and schema violations as errors that name the material, extension and property.
 #include <gmock/gmock.h>
+#include <cmath>
 #include <gtest/gtest.h>
 
 #include "assets/gltf_loader.h"
@@ -15,7 +16,7 @@ using test::loadError;
 
 const std::string kExtensions =
     "\"extensionsUsed\":[\"KHR_materials_unlit\",\"KHR_materials_ior\",\"KHR_materials_specular\","
-    "\"KHR_materials_clearcoat\",\"KHR_materials_sheen\"]";
+    "\"KHR_materials_clearcoat\",\"KHR_materials_sheen\",\"KHR_materials_transmission\",\"KHR_materials_volume\"]";
 
 // Two textures of one 2x1 PNG, then a triangle whose material 0 has `extensions` (JSON members).
 std::filesystem::path layeredTriangle(const std::string& name, const std::string& extensions,
@@ -93,6 +94,29 @@ TEST(GltfMaterialExtensions, IorZeroIsTheSchemasMirror) {
     EXPECT_FLOAT_EQ(loadGltf(layeredTriangle("ior0.gltf", "\"KHR_materials_ior\":{\"ior\":0}")).materials[0].ior, 0.0f);
 }
 
+TEST(GltfMaterialExtensions, TransmissionAndVolumeAreRead) {
+    const Model plain = loadGltf(layeredTriangle("opaque.gltf", "\"KHR_materials_volume\":{}"));
+    EXPECT_FALSE(plain.materials[0].transmissive());
+    EXPECT_EQ(plain.materials[0].volume.thicknessFactor, 0.0f);
+    EXPECT_TRUE(std::isinf(plain.materials[0].volume.attenuationDistance));  // the schema's default: clear
+    EXPECT_EQ(plain.materials[0].volume.attenuationColor, glm::vec3(1.0f));
+    const Model model = loadGltf(layeredTriangle(
+        "glass.gltf",
+        "\"KHR_materials_transmission\":{\"transmissionFactor\":0.8,\"transmissionTexture\":{\"index\":0}},"
+        "\"KHR_materials_volume\":{\"thicknessFactor\":0.25,\"thicknessTexture\":{\"index\":1,\"texCoord\":1},"
+        "\"attenuationDistance\":0.5,\"attenuationColor\":[0.1,0.5,0.9]}"));
+    const Material& m = model.materials[0];
+    EXPECT_TRUE(m.transmissive());
+    EXPECT_FLOAT_EQ(m.transmission.factor, 0.8f);
+    EXPECT_TRUE(m.transmission.texture.present());
+    EXPECT_FLOAT_EQ(m.volume.thicknessFactor, 0.25f);
+    EXPECT_TRUE(m.volume.thicknessTexture.present());
+    EXPECT_EQ(m.volume.thicknessTexture.texCoord, 1);
+    EXPECT_FLOAT_EQ(m.volume.attenuationDistance, 0.5f);
+    EXPECT_EQ(m.volume.attenuationColor, glm::vec3(0.1f, 0.5f, 0.9f));
+    EXPECT_TRUE(model.warnings.empty()) << model.warnings[0];
+}
+
 TEST(GltfMaterialExtensions, ValuesOutsideTheSchemaAreErrors) {
     EXPECT_THAT(loadError(layeredTriangle("cc.gltf", "\"KHR_materials_clearcoat\":{\"clearcoatFactor\":1.5}")),
                 HasSubstr("cc.gltf: materials[0] \"paint\": KHR_materials_clearcoat: clearcoatFactor is 1.5; "
@@ -107,6 +131,14 @@ TEST(GltfMaterialExtensions, ValuesOutsideTheSchemaAreErrors) {
                 HasSubstr("materials[0] \"paint\": KHR_materials_sheen sheenColorTexture: texture 9 out of range (2 textures)"));
     EXPECT_THAT(loadError(layeredTriangle("notex.gltf", "\"KHR_materials_clearcoat\":{\"clearcoatTexture\":{\"texCoord\":1}}")),
                 HasSubstr("KHR_materials_clearcoat clearcoatTexture: a texture reference needs an integer \"index\""));
+    EXPECT_THAT(loadError(layeredTriangle("tr.gltf", "\"KHR_materials_transmission\":{\"transmissionFactor\":-0.1}")),
+                HasSubstr("KHR_materials_transmission: transmissionFactor is -0.1; expected a number in [0, 1]"));
+    EXPECT_THAT(loadError(layeredTriangle("vol.gltf", "\"KHR_materials_volume\":{\"attenuationDistance\":0}")),
+                HasSubstr("vol.gltf: materials[0] \"paint\": KHR_materials_volume: attenuationDistance is 0; expected a number > 0"));
+    EXPECT_THAT(loadError(layeredTriangle("thick.gltf", "\"KHR_materials_volume\":{\"thicknessFactor\":-1}")),
+                HasSubstr("KHR_materials_volume: thicknessFactor is -1; expected a number in [0, inf]"));
+    EXPECT_THAT(loadError(layeredTriangle("att.gltf", "\"KHR_materials_volume\":{\"attenuationColor\":[1,1]}")),
+                HasSubstr("KHR_materials_volume: attenuationColor must be an array of 3 numbers"));
 }
 
 }  // namespace
