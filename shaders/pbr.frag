@@ -30,6 +30,10 @@ layout(set = 1, binding = kBindingMaterialTextures) uniform sampler2D textures[k
 
 layout(location = 0) out vec4 outColor;
 
+// Set in the pipelines of transmissive draws only (Pipelines::forward): the transmission code,
+// compiled out elsewhere, would cost every pipeline's JIT time and memory (120 MB on lavapipe).
+layout(constant_id = 0) const bool kTransmissionPipeline = false;
+
 #include "shared/material_surface.glsl"
 
 // Radiance arriving from light i at p (colour × attenuation) and the direction toward it.
@@ -158,7 +162,7 @@ void main() {
     // KHR_materials_transmission (shared/transmission.h): the dielectric's diffuse becomes the
     // light that passes through the surface — the backdrop behind it, and lights behind it.
     float ior = material.layers.x;
-    bool transmissive = s.transmission > 0.0 && !s.unlit && frame.backdrop.x > 0.0;
+    bool transmissive = kTransmissionPipeline && s.transmission > 0.0 && !s.unlit && frame.backdrop.x > 0.0;
     vec3 transmissionRay = transmissive ? volumeTransmissionRay(n, v, s.thickness, ior) : vec3(0.0);
     // What the interface's (1 − F) is multiplied by: the dielectric's base colour through the volume.
     vec3 transmissionTint = (1.0 - s.metallic) * s.baseColor *
@@ -172,21 +176,14 @@ void main() {
         vec3 l;
         vec3 radiance = incidentLight(lights[i], inWorldPos, l);
         float NoL = dot(n, l);
+        // Light from behind a transmissive surface passes through it (transmission.h); the
+        // light is seen from the surface point, and transmissive draws cast no shadow on it.
+        bool through = transmissive && NoL < 0.0;
         // A normal map can turn n toward a light the surface itself hides: with shadows that is
         // a shadow (the depth test would agree), without them the thesis's shading is kept.
-        bool selfShadowed = lights[i].cone.w >= 0.0 && dot(s.ng, l) <= 0.0;
+        bool selfShadowed = !through && lights[i].cone.w >= 0.0 && dot(s.ng, l) <= 0.0;
         if (selfShadowed && i == 0) firstShadow = 0.0;
-        if (transmissive) {  // seen from where the ray leaves the volume (the surface if thin)
-            vec3 lt;
-            vec3 behind = incidentLight(lights[i], inWorldPos + transmissionRay, lt);
-            if (dot(n, lt) < 0.0 && maxComponent(behind) > 0.0) {
-                vec3 towardLight = dot(s.ng, lt) < 0.0 ? -s.ng : s.ng;  // transmissive draws cast no shadow
-                float seen = shadowVisibility(lights[i], inWorldPos, towardLight, lt, frame.shadow.x, frame.shadow.y);
-                directTransmission +=
-                    punctualTransmission(n, v, lt, roughness, ior, f0, f90, transmissionTint) * behind * (seen * basePasses);
-            }
-        }
-        if (NoL <= 0.0 && (s.clearcoat <= 0.0 || dot(s.clearcoatNormal, l) <= 0.0)) continue;
+        if (!through && NoL <= 0.0 && (s.clearcoat <= 0.0 || dot(s.clearcoatNormal, l) <= 0.0)) continue;
         if (i == 0 && NoL > 0.0) {
             vec3 h = normalize(l + v);
             firstF = F_SchlickSG(f0, f90, max(dot(v, h), 0.0));
@@ -195,10 +192,15 @@ void main() {
         }
         if (selfShadowed) continue;
         if (max(radiance.r, max(radiance.g, radiance.b)) <= 0.0) continue;  // outside a cone or range
-        float visibility = shadowVisibility(lights[i], inWorldPos, s.ng, l, frame.shadow.x, frame.shadow.y);
+        vec3 receiverNormal = through && dot(s.ng, l) < 0.0 ? -s.ng : s.ng;  // offset toward the light
+        float visibility = shadowVisibility(lights[i], inWorldPos, receiverNormal, l, frame.shadow.x, frame.shadow.y);
         if (i == 0) firstShadow = visibility;
         if (visibility <= 0.0) continue;
         radiance *= visibility;
+        if (through) {
+            directTransmission += punctualTransmission(n, v, l, roughness, ior, f0, f90, transmissionTint) * radiance * basePasses;
+            continue;
+        }
         float sheenAlbedoL = sheen ? brdfTable(max(NoL, kMinDot), s.sheenRoughness).b : 0.0;
         LayerReflectance r = layeredReflectance(layered, l, v, sheenAlbedoL);
         directDiffuse += r.diffuse * radiance;

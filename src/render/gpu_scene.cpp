@@ -367,7 +367,7 @@ void refreshScene(GpuScene& gpuScene, const LoadedScene& scene) {
                     {mi, prim.material, prim.hasTangents, prim.lit})];
                 draw.constants = {world, normalMatrixFor(world)};
                 draw.blend = mat.alphaMode == AlphaMode::Blend;
-                draw.transmissive = mat.transmissive() && !mat.unlit;
+                draw.transmissive = mat.transmissive() && !mat.unlit && prim.topology == Topology::Triangles;
                 draw.masked = mat.alphaMode == AlphaMode::Mask;
                 draw.doubleSided = mat.doubleSided;
                 draw.mirrored = draw.constants.normalMatrix[3][3] < 0.0f;

@@ -125,7 +125,21 @@ vk::Pipeline Pipelines::deformed(bool blendPipeline) const {
     return *pipeline;
 }
 
-vk::Pipeline Pipelines::forward(Topology topology, bool deformedDraw, bool blendPipeline) const {
+vk::Pipeline Pipelines::forward(Topology topology, bool deformedDraw, bool blendPipeline, bool transmissive) const {
+    if (topology == Topology::Triangles && transmissive) {
+        vk::raii::Pipeline& pipeline = transmissive_[deformedDraw][blendPipeline];
+        if (!*pipeline) {
+            gpu::GraphicsPipelineDesc desc =
+                forwardDesc(*layout, samples, blendPipeline,
+                            deformedDraw ? std::span<const uint32_t>(pbr_deformed_vert_spv)
+                                         : std::span<const uint32_t>(pbr_vert_spv));
+            static constexpr vk::Bool32 kOn = VK_TRUE;  // pbr.frag's kTransmissionPipeline
+            desc.specializationEntries = {{0, 0, sizeof kOn}};
+            desc.specializationData = std::as_bytes(std::span(&kOn, 1));
+            pipeline = gpu::createGraphicsPipeline(*device_, desc);
+        }
+        return *pipeline;
+    }
     if (topology == Topology::Triangles)
         return deformedDraw ? deformed(blendPipeline) : blendPipeline ? *blend : *opaque;
     const bool points = topology == Topology::Points;

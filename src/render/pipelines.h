@@ -59,12 +59,15 @@ struct Pipelines {
     vk::Pipeline deformed(bool blend) const;
 
     // The forward pipeline of a draw: opaque or blend, pbr.vert or pbr_deformed.vert, and its
-    // topology (line and point lists are built on first use, like the deformed ones).
-    vk::Pipeline forward(Topology topology, bool deformed, bool blend) const;
+    // topology (line and point lists are built on first use, like the deformed ones). Triangle
+    // draws of transmissive materials get pipelines with pbr.frag's transmission code, also
+    // built on first use.
+    vk::Pipeline forward(Topology topology, bool deformed, bool blend, bool transmissive = false) const;
 
   private:
     const vk::raii::Device* device_ = nullptr;
     mutable vk::raii::Pipeline opaqueDeformed_ = nullptr, blendDeformed_ = nullptr;
+    mutable vk::raii::Pipeline transmissive_[2][2] = {{nullptr, nullptr}, {nullptr, nullptr}};  // [deformed][blend]
     // [lines 0, points 1][deformed][blend]
     mutable vk::raii::Pipeline pointLinePipelines_[2][2][2] = {
         {{nullptr, nullptr}, {nullptr, nullptr}}, {{nullptr, nullptr}, {nullptr, nullptr}}};
