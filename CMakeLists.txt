@@ -30,6 +30,7 @@ find_package(draco REQUIRED)  # KHR_draco_mesh_compression (Debian libdraco-dev)
 find_package(meshoptimizer REQUIRED)  # EXT_meshopt_compression (Debian libmeshoptimizer-dev)
 find_package(assimp REQUIRED)  # OBJ, FBX, PLY, STL, DAE models (Debian libassimp-dev)
 find_package(OpenImageIO REQUIRED)
+find_package(embree 3 REQUIRED)  # baked ambient occlusion (Debian libembree-dev)
 # Debian 12's OpenImageIO config lists /usr/include/opencv4 although OIIO's headers never need it;
 # drop it rather than install OpenCV.
 get_target_property(_oiio_inc OpenImageIO::OpenImageIO INTERFACE_INCLUDE_DIRECTORIES)
@@ -97,7 +98,8 @@ pbr_module(environment DEPS pbr_scene pbr_image PkgConfig::NETTLE)
 target_include_directories(pbr_environment PRIVATE ${XXHASH_INCLUDE_DIR})
 pbr_module(anim   DEPS pbr_scene)
 pbr_module(gpu    DEPS pbr_core Vulkan::Vulkan)
-pbr_module(render DEPS pbr_gpu pbr_scene pbr_environment pbr_shaders)
+pbr_module(occlusion DEPS pbr_scene embree)
+pbr_module(render DEPS pbr_gpu pbr_scene pbr_environment pbr_occlusion pbr_shaders)
 target_compile_definitions(pbr_scene PUBLIC
   PBRENDER_DEFAULT_ASSET_ROOT="${PBRENDER_ASSET_ROOT_NORMAL}")
 

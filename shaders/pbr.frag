@@ -13,6 +13,7 @@ layout(location = 3) in vec2 inUv0;
 layout(location = 4) in vec2 inUv1;
 layout(location = 5) in vec4 inColor;
 layout(location = 6) flat in vec2 inFacing;  // x facing sign (skinned mirroring), y 1: cull here
+layout(location = 7) in float inBakedOcclusion;  // baked per-vertex ambient occlusion (1: none)
 
 layout(set = 0, binding = kBindingFrameUniforms) uniform Frame { FrameUniforms frame; };
 layout(set = 0, binding = kBindingEnvironment) uniform samplerCube environmentMap;
@@ -83,6 +84,10 @@ void main() {
     // A single-sided back face of a draw the pipeline does not cull (mirroring skin joints).
     if (inFacing.y != 0.0 && !frontFacing() && material.alpha.z == 0.0) discard;
     Surface s = readSurface();
+    // Baked ambient occlusion stands in for a missing occlusion texture, and so applies where the
+    // thesis's occlusion does (IBL diffuse, ambient, specular visibility); it never multiplies a texture.
+    if ((frame.features.x & kFeatureAmbientOcclusion) != 0 && !hasTexture(kTexOcclusion))
+        s.occlusion = inBakedOcclusion;
     int alphaMode = int(material.alpha.y);
     if (alphaMode == kAlphaMask && s.alpha < material.alpha.x) discard;
     float alpha = alphaMode == kAlphaBlend ? s.alpha : 1.0;
@@ -239,6 +244,7 @@ void main() {
         case kViewSpecularOcclusion: color = vec3(specularVisibility); break;
         case kViewEnergyCompensation: color = iblCompensation - 1.0; break;
         case kViewOcclusion: color = vec3(s.occlusion); break;
+        case kViewAmbientOcclusion: color = vec3(inBakedOcclusion); break;
         case kViewEmissive: color = emissive; break;
         case kViewFresnel: color = firstF; break;
         case kViewDistribution: color = vec3(firstD); break;

@@ -10,6 +10,8 @@ layout(location = 4) in vec2 inUv1;
 layout(location = 5) in vec4 inColor;
 
 layout(set = 0, binding = kBindingFrameUniforms) uniform Frame { FrameUniforms frame; };
+// Baked per-vertex ambient occlusion of every instance (src/render/baked_occlusion_gpu.h).
+layout(std430, set = 0, binding = kBindingAmbientOcclusion) readonly buffer BakedOcclusion { float bakedOcclusion[]; };
 
 // Per instance (vertex binding 1, one element per instance: DrawConstants in
 // src/render/pipelines.h), so that the instances of one primitive are one instanced draw.
@@ -24,6 +26,7 @@ layout(location = 3) out vec2 outUv0;
 layout(location = 4) out vec2 outUv1;
 layout(location = 5) out vec4 outColor;
 layout(location = 6) flat out vec2 outFacing;  // x facing sign, y 1: cull in the fragment shader
+layout(location = 7) out float outBakedOcclusion;
 
 void main() {
     vec4 world = instanceModel * vec4(inPosition, 1.0);
@@ -36,5 +39,9 @@ void main() {
     outColor = inColor;
     outFacing = vec2(1.0, 0.0);  // rigid: the pipeline's front face already accounts for mirroring
     gl_Position = frame.viewProj * world;
+    // [3][1]: 1 + this instance's first baked value; gl_VertexIndex is the primitive's own index
+    // (each primitive has its own vertex buffer, drawn with vertexOffset 0).
+    int occlusionBase = int(instanceNormalMatrix[3][1]);
+    outBakedOcclusion = occlusionBase > 0 ? bakedOcclusion[occlusionBase - 1 + gl_VertexIndex] : 1.0;
     gl_PointSize = 1.0;  // POINTS are 1 px (glTF's recommendation); undefined unless written
 }

@@ -27,6 +27,7 @@ layout(location = 3) out vec2 outUv0;
 layout(location = 4) out vec2 outUv1;
 layout(location = 5) out vec4 outColor;
 layout(location = 6) flat out vec2 outFacing;  // x facing sign, y 1: cull in the fragment shader
+layout(location = 7) out float outBakedOcclusion;  // skinned and morphed meshes are not baked
 
 void main() {
     const uint v = uint(gl_VertexIndex);
@@ -49,4 +50,5 @@ void main() {
     outFacing = instanceNormalMatrix[3][0] != 0.0 ? vec2(skinSign, 1.0) : vec2(1.0, 0.0);
     gl_Position = frame.viewProj * world;
     gl_PointSize = 1.0;  // POINTS are 1 px (glTF's recommendation); undefined unless written
+    outBakedOcclusion = 1.0;
 }

@@ -16,6 +16,7 @@ PBR_CONST int kBindingBrdfLut = 3;       // split-sum (A, B) table
 PBR_CONST int kBindingLights = 4;        // storage buffer of GpuLight, FrameUniforms.modes.z of them
 PBR_CONST int kBindingShadowMap = 5;     // depth array, one layer per shadow view (compare sampler)
 PBR_CONST int kBindingShadowViews = 6;   // storage buffer of ShadowView, one per layer
+PBR_CONST int kBindingAmbientOcclusion = 7;  // storage buffer of baked per-vertex AO (pbr.vert)
 PBR_CONST int kBindingMaterialUniforms = 0;
 PBR_CONST int kBindingMaterialTextures = 1;  // array of kTextureSlotCount
 PBR_CONST int kTextureSlotCount = 13;

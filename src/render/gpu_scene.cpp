@@ -155,7 +155,7 @@ const Material& materialOf(const Model& model, int index) {
 GpuScene uploadScene(gpu::Context& ctx, const Pipelines& pipelines, const DefaultTextures& defaults,
                      const LoadedScene& scene,
                      std::map<std::string, std::shared_ptr<GpuModel>>& modelCache,
-                     bool releaseTexels) {
+                     bool releaseTexels, const BakedOcclusion* occlusion) {
     GpuScene gpuScene;
     for (size_t mi = 0; mi < scene.models.size(); ++mi) {
         const std::string key = gpuModelKey(scene.scene.models[mi]);
@@ -299,7 +299,7 @@ GpuScene uploadScene(gpu::Context& ctx, const Pipelines& pipelines, const Defaul
             maxInstances += placed.model.meshes[size_t(inst.mesh)].primitives.size();
     gpuScene.instances = gpu::createHostBuffer(ctx, std::max<size_t>(maxInstances, 1) * sizeof(DrawConstants),
                                                vk::BufferUsageFlagBits::eVertexBuffer);
-    refreshScene(gpuScene, scene);
+    refreshScene(gpuScene, scene, occlusion);
     return gpuScene;
 }
 
@@ -337,7 +337,7 @@ void mergeInstancedDraws(GpuScene& gpuScene) {
 
 }  // namespace
 
-void refreshScene(GpuScene& gpuScene, const LoadedScene& scene) {
+void refreshScene(GpuScene& gpuScene, const LoadedScene& scene, const BakedOcclusion* occlusion) {
     for (size_t i = 0; i < gpuScene.materials.size(); ++i) {
         const GpuScene::MaterialKey& key = gpuScene.materials[i];
         const shader::MaterialUniforms u = materialUniforms(
@@ -351,7 +351,8 @@ void refreshScene(GpuScene& gpuScene, const LoadedScene& scene) {
         const PlacedModel& placed = scene.models[mi];
         if (!placed.visible) continue;
         const GpuModel& gm = *gpuScene.models[mi];
-        for (const MeshInstance& inst : placed.model.instances) {
+        for (size_t ii = 0; ii < placed.model.instances.size(); ++ii) {
+            const MeshInstance& inst = placed.model.instances[ii];
             const Mesh& mesh = placed.model.meshes[size_t(inst.mesh)];
             const glm::mat4 world = placed.transform * inst.world;
             for (size_t p = 0; p < mesh.primitives.size(); ++p) {
@@ -382,6 +383,9 @@ void refreshScene(GpuScene& gpuScene, const LoadedScene& scene) {
                         return glm::determinant(glm::mat3(j)) < 0.0f;
                     });
                 if (draw.facingPerVertex) draw.constants.normalMatrix[3][0] = 1.0f;
+                // Baked ambient occlusion: 1 + the instance's first value (exact in a float below 2^24).
+                if (const int64_t first = occlusion ? occlusion->firstOf(mi, ii, p) : -1; first >= 0 && first < (1 << 24))
+                    draw.constants.normalMatrix[3][1] = float(first + 1);
                 gpuScene.draws.push_back(draw);
                 if (prim.topology == Topology::Triangles)
                     gpuScene.triangles += prim.indices.size() / 3;

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "gpu/resources.h"
+#include "occlusion/ambient_occlusion_bake.h"
 #include "scene/loaded_scene.h"
 #include "render/material_uniforms.h"
 #include "render/gpu_deform.h"
@@ -97,9 +98,11 @@ struct DefaultTextures {
 GpuScene uploadScene(gpu::Context& ctx, const Pipelines& pipelines, const DefaultTextures& defaults,
                      const LoadedScene& scene,
                      std::map<std::string, std::shared_ptr<GpuModel>>& modelCache,
-                     bool releaseTexels = false);
+                     bool releaseTexels = false, const BakedOcclusion* occlusion = nullptr);
 
 // Per frame: material uniforms from the models' current materials, draws from their transforms.
-void refreshScene(GpuScene& gpuScene, const LoadedScene& scene);
+// With `occlusion`, each draw's DrawConstants::normalMatrix[3][1] is 1 + the index of its first
+// baked ambient-occlusion value (0: none).
+void refreshScene(GpuScene& gpuScene, const LoadedScene& scene, const BakedOcclusion* occlusion = nullptr);
 
 }  // namespace pbr

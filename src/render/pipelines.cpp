@@ -42,7 +42,11 @@ vk::raii::DescriptorSetLayout frameSetLayout(const vk::raii::Device& device) {
         vk::DescriptorSetLayoutBinding{.binding = Bindings::kShadowViews,
                                        .descriptorType = vk::DescriptorType::eStorageBuffer,
                                        .descriptorCount = 1,
-                                       .stageFlags = Stage::eFragment}};
+                                       .stageFlags = Stage::eFragment},
+        vk::DescriptorSetLayoutBinding{.binding = Bindings::kAmbientOcclusion,
+                                       .descriptorType = vk::DescriptorType::eStorageBuffer,
+                                       .descriptorCount = 1,
+                                       .stageFlags = Stage::eVertex}};
     return device.createDescriptorSetLayout({.bindingCount = uint32_t(bindings.size()), .pBindings = bindings.data()});
 }
 

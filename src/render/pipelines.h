@@ -19,6 +19,7 @@ struct Bindings {
     static constexpr uint32_t kLights = shader::kBindingLights;
     static constexpr uint32_t kShadowMap = shader::kBindingShadowMap;
     static constexpr uint32_t kShadowViews = shader::kBindingShadowViews;
+    static constexpr uint32_t kAmbientOcclusion = shader::kBindingAmbientOcclusion;
     static constexpr uint32_t kMaterialUniforms = shader::kBindingMaterialUniforms;  // set 1
     static constexpr uint32_t kMaterialTextures = shader::kBindingMaterialTextures;
     static constexpr uint32_t kTextureSlots = shader::kTextureSlotCount;
@@ -29,7 +30,8 @@ struct Bindings {
 struct DrawConstants {
     glm::mat4 model;
     glm::mat4 normalMatrix;  // inverse-transpose 3x3; [3][3] = sign of det(model); [3][0] = 1:
-                             // facing per vertex (Draw::facingPerVertex)
+                             // facing per vertex (Draw::facingPerVertex); [3][1] = 1 + first baked
+                             // ambient-occlusion value of this instance (0: none)
 };
 static_assert(sizeof(DrawConstants) == 128, "eight vec4 instance attributes, tightly packed");
 

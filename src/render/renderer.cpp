@@ -10,6 +10,7 @@
 #include "core/log.h"
 #include "image/filtered_downsample.h"
 #include "environment/ibl_cache.h"
+#include "render/baked_occlusion_gpu.h"
 #include "render/environment_gpu.h"
 #include "render/forward_pass.h"
 #include "gpu/vulkan_error.h"
@@ -63,7 +64,9 @@ struct Renderer::Impl {
     vk::raii::DescriptorPool framePool = nullptr;
     std::optional<vk::raii::DescriptorSets> frameSets;
     // What frameSets point at.
-    std::tuple<const GpuEnvironment*, const Pipelines*, const gpu::Image*, vk::Buffer, vk::ImageView> frameSetFor{};
+    std::tuple<const GpuEnvironment*, const Pipelines*, const gpu::Image*, vk::Buffer, vk::ImageView, vk::Buffer>
+        frameSetFor{};
+    BakedOcclusionGpu bakedOcclusion;  // render.ambientOcclusion: per-vertex values, re-baked on change
     std::array<gpu::Buffer, kSlots> readback;
     std::array<std::vector<float>, kSlots> supersampled;  // filtered frames of supersampled renders
     // The uploaded scene (for LoadedScene::contentId == uploadedId) and the device models it uses.
@@ -136,7 +139,8 @@ shader::FrameUniforms frameUniforms(const LoadedScene& loaded, const CameraMatri
     u.features = {(r.multipleScattering ? shader::kFeatureMultipleScattering : 0) |
                       (r.specularAntiAliasing ? shader::kFeatureSpecularAntiAliasing : 0) |
                       (r.specularOcclusion ? shader::kFeatureSpecularOcclusion : 0) |
-                      (r.horizonOcclusion ? shader::kFeatureHorizonOcclusion : 0),
+                      (r.horizonOcclusion ? shader::kFeatureHorizonOcclusion : 0) |
+                      (r.ambientOcclusion ? shader::kFeatureAmbientOcclusion : 0),
                   needsBrdfTable(loaded) ? 1 : 0, 0, 0};
     u.background = r.backgroundColor;
     u.depthRange = {cam.nearPlane, cam.farPlane, 0.0f, 0.0f};
@@ -217,10 +221,12 @@ void Renderer::Impl::prepareEnvironment(const LoadedScene& loaded, RenderStats& 
 }
 
 const GpuScene& Renderer::Impl::prepareScene(const LoadedScene& loaded, const Pipelines& pipes, RenderStats& stats) {
+    if (bakedOcclusion.prepare(ctx, loaded, stats)) frameSets.reset();  // points at the old buffer
+    const BakedOcclusion* occlusion = bakedOcclusion.baked(loaded);
     StageTimer timer(stats, "upload");
     if (uploaded && uploadedId == loaded.contentId && uploadedPipes == &pipes &&
         uploaded->models.size() == loaded.models.size()) {
-        refreshScene(*uploaded, loaded);
+        refreshScene(*uploaded, loaded, occlusion);
         stats.textureUploads = 0;
         return *uploaded;
     }
@@ -230,7 +236,7 @@ const GpuScene& Renderer::Impl::prepareScene(const LoadedScene& loaded, const Pi
     for (const ModelDesc& desc : loaded.scene.models)
         if (auto it = modelCache.find(gpuModelKey(desc)); it != modelCache.end()) keep.insert(*it);
     modelCache = std::move(keep);
-    uploaded = uploadScene(ctx, pipes, defaults, loaded, modelCache, releaseTexels);
+    uploaded = uploadScene(ctx, pipes, defaults, loaded, modelCache, releaseTexels, occlusion);
     uploadedId = loaded.contentId;
     uploadedPipes = &pipes;
     stats.textureUploads = uploaded->textureUploads;
@@ -239,13 +245,14 @@ const GpuScene& Renderer::Impl::prepareScene(const LoadedScene& loaded, const Pi
 
 vk::DescriptorSet Renderer::Impl::frameSet(const Pipelines& pipes, const gpu::Image& lutImage) {
     const GpuEnvironment& env = *environment;
-    const auto wanted = std::tuple{&env, &pipes, &lutImage, *lightBuffer.buffer, shadowMaps->view()};
+    const vk::Buffer occlusionBuffer = bakedOcclusion.buffer(ctx);
+    const auto wanted = std::tuple{&env, &pipes, &lutImage, *lightBuffer.buffer, shadowMaps->view(), occlusionBuffer};
     if (frameSets && frameSetFor == wanted) return *(*frameSets)[0];
     frameSets.reset();
     if (!*framePool) {
         const std::array sizes = {vk::DescriptorPoolSize{vk::DescriptorType::eUniformBuffer, 1},
                                   vk::DescriptorPoolSize{vk::DescriptorType::eCombinedImageSampler, 4},
-                                  vk::DescriptorPoolSize{vk::DescriptorType::eStorageBuffer, 2}};
+                                  vk::DescriptorPoolSize{vk::DescriptorType::eStorageBuffer, 3}};
         framePool = ctx.device().createDescriptorPool({.flags = vk::DescriptorPoolCreateFlagBits::eFreeDescriptorSet,
                                                        .maxSets = 1,
                                                        .poolSizeCount = uint32_t(sizes.size()),
@@ -269,6 +276,7 @@ vk::DescriptorSet Renderer::Impl::frameSet(const Pipelines& pipes, const gpu::Im
                                              .imageView = shadowMaps->view(),
                                              .imageLayout = vk::ImageLayout::eShaderReadOnlyOptimal};
     const vk::DescriptorBufferInfo shadowViewsInfo{.buffer = shadowMaps->viewBuffer(), .range = VK_WHOLE_SIZE};
+    const vk::DescriptorBufferInfo occlusionInfo{.buffer = occlusionBuffer, .range = VK_WHOLE_SIZE};
     const vk::DescriptorImageInfo lutInfo{.sampler = *defaults.clampSampler,
                                           .imageView = *lutImage.view,
                                           .imageLayout = vk::ImageLayout::eShaderReadOnlyOptimal};
@@ -286,7 +294,9 @@ vk::DescriptorSet Renderer::Impl::frameSet(const Pipelines& pipes, const gpu::Im
          vk::WriteDescriptorSet{.dstSet = set, .dstBinding = Bindings::kShadowMap, .descriptorCount = 1,
                                 .descriptorType = vk::DescriptorType::eCombinedImageSampler, .pImageInfo = &shadowInfo},
          vk::WriteDescriptorSet{.dstSet = set, .dstBinding = Bindings::kShadowViews, .descriptorCount = 1,
-                                .descriptorType = vk::DescriptorType::eStorageBuffer, .pBufferInfo = &shadowViewsInfo}},
+                                .descriptorType = vk::DescriptorType::eStorageBuffer, .pBufferInfo = &shadowViewsInfo},
+         vk::WriteDescriptorSet{.dstSet = set, .dstBinding = Bindings::kAmbientOcclusion, .descriptorCount = 1,
+                                .descriptorType = vk::DescriptorType::eStorageBuffer, .pBufferInfo = &occlusionInfo}},
         {});
     frameSetFor = wanted;
     return set;

@@ -23,6 +23,9 @@ void applyQualityPreset(RenderSettings& r, Quality quality) {
     const bool thesis = quality == Quality::Thesis;
     r.multipleScattering = r.horizonOcclusion = r.iblDiffuse = !thesis;
     r.specularAntiAliasing = r.specularOcclusion = false;
+    r.ambientOcclusion = false;  // baked AO: opt-in (docs/shading.md, "Baked ambient occlusion")
+    r.ambientOcclusionSamples = 128;
+    r.ambientOcclusionDistance = 0.5f;
     r.shadows = !thesis;  // the thesis has no shadows
     r.shadowSoftness = 1.5f;
     switch (quality) {

@@ -162,6 +162,7 @@ enum class DebugView {
     Clearcoat = shader::kViewClearcoat,
     Sheen = shader::kViewSheen,
     Anisotropy = shader::kViewAnisotropy,
+    AmbientOcclusion = shader::kViewAmbientOcclusion,
 };
 
 // render.quality: a bundle of defaults (docs/shading.md, Quality presets); keys given beside it win.
@@ -193,6 +194,11 @@ struct RenderSettings {
     bool specularAntiAliasing = false;  // roughness widened by normal variance (Tokuyoshi & Kaplanyan 2019, Toksvig 2004)
     bool specularOcclusion = false;     // occlusion texture → specular (Lagarde & de Rousiers 2014)
     bool horizonOcclusion = true;       // normal-mapped reflections below the geometric horizon
+    // Per-vertex ambient occlusion traced on the CPU at load time for primitives whose material
+    // has no occlusion texture (docs/shading.md, "Baked ambient occlusion").
+    bool ambientOcclusion = false;
+    int ambientOcclusionSamples = 128;        // cosine-weighted rays per vertex
+    float ambientOcclusionDistance = 0.5f;    // ray length, × the visible models' bounding-box diagonal
     // Shadow maps for punctual lights (docs/shading.md, Shadows): one square depth layer per
     // directional or narrow spot light, six per point light; PCF over a disc of `shadowSoftness`
     // shadow-map texels.

@@ -201,6 +201,9 @@ json renderToJson(const RenderSettings& r) {
     unlessPreset("specularAntiAliasing", r.specularAntiAliasing, preset.specularAntiAliasing);
     unlessPreset("specularOcclusion", r.specularOcclusion, preset.specularOcclusion);
     unlessPreset("horizonOcclusion", r.horizonOcclusion, preset.horizonOcclusion);
+    unlessPreset("ambientOcclusion", r.ambientOcclusion, preset.ambientOcclusion);
+    unlessPreset("ambientOcclusionSamples", r.ambientOcclusionSamples, preset.ambientOcclusionSamples);
+    unlessPreset("ambientOcclusionDistance", r.ambientOcclusionDistance, preset.ambientOcclusionDistance);
     unlessPreset("shadows", r.shadows, preset.shadows);
     unlessPreset("shadowMapSize", r.shadowMapSize, preset.shadowMapSize);
     unlessPreset("shadowSoftness", r.shadowSoftness, preset.shadowSoftness);

@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
-# Renders the Cycles references of tools/fidelity/views.txt (512², 512 spp unless --spp) into
-# OUT_DIR (default ~/.cache/pbrender-fidelity), skipping those already there. Not part of CI:
-# needs `apt-get install blender` and ../shared (the peer script and the assets).
+# Renders the Cycles references of tools/fidelity/views.txt (or --views FILE; 512², 512 spp unless
+# --spp) into OUT_DIR (default ~/.cache/pbrender-fidelity), skipping those already there. Not part
+# of CI: needs `apt-get install blender` and ../shared (the peer script and the assets).
 #
-#   tools/fidelity/references.sh [--spp N] [--out DIR]
+#   tools/fidelity/references.sh [--spp N] [--out DIR] [--views FILE]
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 repo="$(cd "$here/../.." && pwd)"
@@ -11,10 +11,12 @@ shared="${PBRENDER_SHARED:-$repo/../shared}"
 assets="${PBRENDER_ASSET_ROOT:-$shared/assets}"
 out="${HOME}/.cache/pbrender-fidelity"
 spp=512
+views="$here/views.txt"
 while [[ $# -gt 0 ]]; do
     case "$1" in
         --spp) spp="$2"; shift ;;
         --out) out="$2"; shift ;;
+        --views) views="$2"; shift ;;
         -h|--help) sed -n '2,7p' "${BASH_SOURCE[0]}"; exit 0 ;;
         *) echo "references.sh: unknown option $1" >&2; exit 2 ;;
     esac
@@ -22,14 +24,15 @@ while [[ $# -gt 0 ]]; do
 done
 command -v blender >/dev/null || { echo "references.sh: blender not found (apt-get install blender)" >&2; exit 2; }
 mkdir -p "$out"
-grep -v '^#' "$here/views.txt" | while IFS='|' read -r name pos target fov; do
+grep -v '^#' "$views" | while IFS='|' read -r name pos target fov model; do
     name="$(echo $name)"; pos="$(echo $pos)"; target="$(echo $target)"; fov="$(echo $fov)"
+    model="$(echo ${model:-DamagedHelmet/glTF/DamagedHelmet.gltf})"
     ref="$out/cycles-${spp}spp-$name.exr"
     [[ -f "$ref" ]] && { echo "have $ref"; continue; }
     echo "rendering $ref"
     blender -b --factory-startup --python "$shared/peers/blender/render_blender.py" -- \
         --engine cycles --spp "$spp" \
-        --gltf "$assets/models/DamagedHelmet/glTF/DamagedHelmet.gltf" \
+        --gltf "$assets/models/$model" \
         --hdr "$assets/environments/royal_esplanade_1k.hdr" \
         --width 512 --height 512 --cam-pos "$pos" --cam-target "$target" --vfov "$fov" \
         --out-exr "$ref.tmp.exr" --timing-json "$out/cycles-${spp}spp-$name.json" >"$out/$name.log" 2>&1 ||

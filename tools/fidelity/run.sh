@@ -4,19 +4,20 @@
 # and bright-set score over the views (score.py), HDR-FLIP mean (pbrender compare), and the
 # median render time (stages render + filter, from --stats). Not part of CI.
 #
-#   tools/fidelity/run.sh [--refs DIR] [--spp N] [--runs N] [--only NAME]
+#   tools/fidelity/run.sh [--refs DIR] [--spp N] [--runs N] [--only NAME] [--views FILE]
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 repo="$(cd "$here/../.." && pwd)"
 pbrender="${PBRENDER:-$repo/build/pbrender}"
 refs="${HOME}/.cache/pbrender-fidelity"
-spp=512 runs=1 only=""
+spp=512 runs=1 only="" views="$here/views.txt"
 while [[ $# -gt 0 ]]; do
     case "$1" in
         --refs) refs="$2"; shift ;;
         --spp) spp="$2"; shift ;;
         --runs) runs="$2"; shift ;;
         --only) only="$2"; shift ;;
+        --views) views="$2"; shift ;;
         -h|--help) sed -n '2,7p' "${BASH_SOURCE[0]}"; exit 0 ;;
         *) echo "run.sh: unknown option $1" >&2; exit 2 ;;
     esac
@@ -32,14 +33,15 @@ grep -v '^#' "$here/configs.txt" | while IFS='|' read -r config flags; do
     config="$(trim "$config")"; flags="$(trim "$flags")"
     [[ -n "$only" && "$config" != "$only" ]] && continue
     scores=() brights=() flips=() times=()
-    while IFS='|' read -r view pos target fov; do
-        view="$(trim "$view")"
+    while IFS='|' read -r view pos target fov model; do
+        view="$(trim "$view")" model="$(trim "${model:-DamagedHelmet/glTF/DamagedHelmet.gltf}")"
         ref="$refs/cycles-${spp}spp-$view.exr"
         [[ -f "$ref" ]] || { echo "run.sh: no reference $ref (run references.sh)" >&2; exit 2; }
         out="$work/$view.exr"
         for ((i = 0; i < runs; i++)); do
             # shellcheck disable=SC2086  # flags are words
             "$pbrender" render "$repo/scenes/damaged-helmet.json" --set 'lights=[]' \
+                --set "models=[{\"path\": \"models/$model\"}]" \
                 --set "camera.position=[$(trim "$pos")]" --set "camera.target=[$(trim "$target")]" \
                 --set "camera.fov=$(trim "$fov")" $flags -o "$out" --float --stats "$work/stats.json" 2>/dev/null >/dev/null
             times+=("$(/usr/bin/python3 -c 'import json,sys; s=json.load(open(sys.argv[1]))["stagesMs"]; print(s.get("render",0)+s.get("filter",0))' "$work/stats.json")")
@@ -50,7 +52,7 @@ grep -v '^#' "$here/configs.txt" | while IFS='|' read -r config flags; do
         flip="$("$pbrender" compare "$ref" "$work/rgb.exr" --flip-mean 1 --json 2>/dev/null |
             /usr/bin/python3 -c 'import json,sys; print(json.load(sys.stdin)["flip"]["mean"])')"
         scores+=("$score") brights+=("$bright") flips+=("$flip")
-    done < <(grep -v '^#' "$here/views.txt")
+    done < <(grep -v '^#' "$views")
     /usr/bin/python3 - "$config" "${#scores[@]}" "${scores[@]}" "${brights[@]}" "${flips[@]}" "${times[@]}" <<'PY'
 import statistics, sys
 config, n = sys.argv[1], int(sys.argv[2])
