@@ -11,7 +11,8 @@ namespace pbr {
 namespace {
 
 const Material* bakeMaterialOf(const Model& model, int index) {
-    return index >= 0 && size_t(index) < model.materials.size() ? &model.materials[size_t(index)] : nullptr;
+    return index >= 0 && size_t(index) < model.materials.size() ? &model.materials[size_t(index)]
+                                                                : nullptr;
 }
 
 bool bakeStaticTriangles(const MeshInstance& instance, const Primitive& primitive) {
@@ -27,7 +28,8 @@ void bakeKeyMix(uint64_t& h, const void* data, size_t bytes) {
 
 }  // namespace
 
-bool receivesBakedOcclusion(const Model& model, const MeshInstance& instance, const Primitive& primitive) {
+bool receivesBakedOcclusion(const Model& model, const MeshInstance& instance,
+                            const Primitive& primitive) {
     const Material* material = bakeMaterialOf(model, primitive.material);
     return bakeStaticTriangles(instance, primitive) && !(material && material->occlusion.present());
 }
@@ -66,7 +68,8 @@ BakedOcclusion bakeAmbientOcclusion(const LoadedScene& scene, int samples, float
                 if (!material || material->alphaMode != AlphaMode::Blend) {
                     OccluderMesh& occ = occluders.emplace_back();
                     occ.positions.reserve(prim.vertices.size());
-                    for (const Vertex& v : prim.vertices) occ.positions.push_back(glm::vec3(world * glm::vec4(v.position, 1.0f)));
+                    for (const Vertex& v : prim.vertices)
+                        occ.positions.push_back(glm::vec3(world * glm::vec4(v.position, 1.0f)));
                     occ.indices = prim.indices;
                 }
                 if (!receivesBakedOcclusion(placed.model, inst, prim)) continue;
@@ -79,7 +82,8 @@ BakedOcclusion bakeAmbientOcclusion(const LoadedScene& scene, int samples, float
                     glm::vec3 n = normalMatrix * v.normal;
                     const float length = glm::length(n);
                     n = length > 0.0f ? n / length : glm::vec3(0.0f, 0.0f, 1.0f);
-                    receivers.push_back({glm::vec3(world * glm::vec4(v.position, 1.0f)), n, primitiveSeed + vi});
+                    receivers.push_back(
+                        {glm::vec3(world * glm::vec4(v.position, 1.0f)), n, primitiveSeed + vi});
                 }
             }
         }
@@ -93,13 +97,14 @@ BakedOcclusion bakeAmbientOcclusion(const LoadedScene& scene, int samples, float
         const size_t end = std::min(receivers.size(), (chunk + 1) * kChunk);
         for (size_t i = chunk * kChunk; i < end; ++i) {
             const Receiver& r = receivers[i];
-            baked.values[i] =
-                tracer.visibility(r.position + r.normal * start, r.normal, samples, start, maxDistance, r.seed);
+            baked.values[i] = tracer.visibility(r.position + r.normal * start, r.normal, samples,
+                                                start, maxDistance, r.seed);
         }
     });
     baked.rays = receivers.size() * size_t(samples);
     baked.milliseconds =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started)
+            .count();
     return baked;
 }
 
@@ -112,7 +117,8 @@ uint64_t ambientOcclusionBakeKey(const LoadedScene& scene) {
     for (const PlacedModel& placed : scene.models) {
         bakeKeyMix(h, &placed.visible, sizeof placed.visible);
         bakeKeyMix(h, &placed.transform, sizeof placed.transform);
-        for (const MeshInstance& inst : placed.model.instances) bakeKeyMix(h, &inst.world, sizeof inst.world);
+        for (const MeshInstance& inst : placed.model.instances)
+            bakeKeyMix(h, &inst.world, sizeof inst.world);
     }
     return h;
 }

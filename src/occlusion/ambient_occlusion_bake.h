@@ -18,7 +18,8 @@ struct BakedOcclusion {
     size_t rays = 0;
 
     int64_t firstOf(size_t model, size_t instance, size_t primitive) const {
-        if (model >= first.size() || instance >= first[model].size() || primitive >= first[model][instance].size())
+        if (model >= first.size() || instance >= first[model].size() ||
+            primitive >= first[model][instance].size())
             return -1;
         return first[model][instance][primitive];
     }
@@ -26,7 +27,8 @@ struct BakedOcclusion {
 
 // Whether a primitive of a drawn instance receives baked occlusion: a triangle list of a static
 // (neither skinned nor morphed) instance whose material has no occlusion texture.
-bool receivesBakedOcclusion(const Model& model, const MeshInstance& instance, const Primitive& primitive);
+bool receivesBakedOcclusion(const Model& model, const MeshInstance& instance,
+                            const Primitive& primitive);
 
 // Bakes every visible model's receiving primitives against the occluders: the triangles of every
 // visible static instance whose material is not alpha-blended (masked ones block as opaque).

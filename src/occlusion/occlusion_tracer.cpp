@@ -20,7 +20,9 @@ uint64_t occlusionSeedMix(uint64_t x) {
     return x ^ (x >> 31);
 }
 
-float occlusionUnitFloat(uint64_t bits) { return float(bits >> 40) * (1.0f / 16777216.0f); }
+float occlusionUnitFloat(uint64_t bits) {
+    return float(bits >> 40) * (1.0f / 16777216.0f);
+}
 
 float occlusionRadicalInverse(uint32_t bits) {
     bits = (bits << 16u) | (bits >> 16u);
@@ -51,10 +53,12 @@ struct OcclusionTracer::Impl {
     }
 };
 
-OcclusionTracer::OcclusionTracer(std::span<const OccluderMesh> meshes) : impl_(std::make_unique<Impl>()) {
+OcclusionTracer::OcclusionTracer(std::span<const OccluderMesh> meshes)
+    : impl_(std::make_unique<Impl>()) {
     impl_->device = rtcNewDevice(nullptr);
-    if (!impl_->device) throw RenderError("Embree: cannot create a device (error " +
-                                          std::to_string(int(rtcGetDeviceError(nullptr))) + ")");
+    if (!impl_->device)
+        throw RenderError("Embree: cannot create a device (error " +
+                          std::to_string(int(rtcGetDeviceError(nullptr))) + ")");
     impl_->scene = rtcNewScene(impl_->device);
     rtcSetSceneFlags(impl_->scene, RTC_SCENE_FLAG_ROBUST);
     rtcSetSceneBuildQuality(impl_->scene, RTC_BUILD_QUALITY_HIGH);
@@ -62,14 +66,16 @@ OcclusionTracer::OcclusionTracer(std::span<const OccluderMesh> meshes) : impl_(s
         if (mesh.indices.size() < 3 || mesh.positions.empty()) continue;
         RTCGeometry geometry = rtcNewGeometry(impl_->device, RTC_GEOMETRY_TYPE_TRIANGLE);
         // rtcSetNewGeometryBuffer pads and aligns as Embree needs (16 bytes readable past the end).
-        auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
-            geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), mesh.positions.size()));
+        auto* vertices = static_cast<float*>(
+            rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                    3 * sizeof(float), mesh.positions.size()));
         for (size_t i = 0; i < mesh.positions.size(); ++i)
             for (int c = 0; c < 3; ++c) vertices[3 * i + size_t(c)] = mesh.positions[i][c];
         const size_t triangles = mesh.indices.size() / 3;
         auto* indices = static_cast<uint32_t*>(rtcSetNewGeometryBuffer(
             geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(uint32_t), triangles));
-        std::copy(mesh.indices.begin(), mesh.indices.begin() + std::ptrdiff_t(3 * triangles), indices);
+        std::copy(mesh.indices.begin(), mesh.indices.begin() + std::ptrdiff_t(3 * triangles),
+                  indices);
         rtcCommitGeometry(geometry);
         rtcAttachGeometry(impl_->scene, geometry);
         rtcReleaseGeometry(geometry);
@@ -77,8 +83,8 @@ OcclusionTracer::OcclusionTracer(std::span<const OccluderMesh> meshes) : impl_(s
     rtcCommitScene(impl_->scene);  // parallel BVH build
     // Checked here rather than thrown from Embree's error callback, which would unwind through C.
     if (const RTCError error = rtcGetDeviceError(impl_->device); error != RTC_ERROR_NONE)
-        throw RenderError("Embree could not build the ambient-occlusion scene (error " + std::to_string(int(error)) +
-                          ")");
+        throw RenderError("Embree could not build the ambient-occlusion scene (error " +
+                          std::to_string(int(error)) + ")");
 }
 
 OcclusionTracer::~OcclusionTracer() = default;
@@ -94,8 +100,8 @@ glm::vec3 cosineHemisphereDirection(int i, int samples, float u, float v) {
     return {r * std::cos(phi), r * std::sin(phi), std::sqrt(std::max(0.0f, 1.0f - u1))};
 }
 
-float OcclusionTracer::visibility(const glm::vec3& point, const glm::vec3& normal, int samples, float start,
-                                  float maxDistance, uint64_t seed) const {
+float OcclusionTracer::visibility(const glm::vec3& point, const glm::vec3& normal, int samples,
+                                  float start, float maxDistance, uint64_t seed) const {
     if (samples <= 0) return 1.0f;
     const uint64_t h = occlusionSeedMix(seed);
     const float u = occlusionUnitFloat(h), v = occlusionUnitFloat(occlusionSeedMix(h));

@@ -3,11 +3,10 @@
 #pragma once
 
 #include <cstdint>
+#include <glm/glm.hpp>
 #include <memory>
 #include <span>
 #include <vector>
-
-#include <glm/glm.hpp>
 
 namespace pbr {
 
@@ -31,8 +30,8 @@ class OcclusionTracer {
     // (either side) between `start` and `maxDistance`. The rays are a Hammersley set rotated by a
     // hash of `seed` (Cranley-Patterson), so a point's value depends on its seed only, never on
     // thread scheduling. Thread-safe.
-    float visibility(const glm::vec3& point, const glm::vec3& normal, int samples, float start, float maxDistance,
-                     uint64_t seed) const;
+    float visibility(const glm::vec3& point, const glm::vec3& normal, int samples, float start,
+                     float maxDistance, uint64_t seed) const;
 
   private:
     struct Impl;

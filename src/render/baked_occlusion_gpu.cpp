@@ -3,10 +3,10 @@
 #include <cstring>
 #include <string>
 
-
 namespace pbr {
 
-bool BakedOcclusionGpu::prepare(const gpu::Context& ctx, const LoadedScene& loaded, RenderStats& stats) {
+bool BakedOcclusionGpu::prepare(const gpu::Context& ctx, const LoadedScene& loaded,
+                                RenderStats& stats) {
     const RenderSettings& r = loaded.scene.render;
     if (!r.ambientOcclusion) return false;
     const uint64_t key = ambientOcclusionBakeKey(loaded);
@@ -15,8 +15,10 @@ bool BakedOcclusionGpu::prepare(const gpu::Context& ctx, const LoadedScene& load
     baked_ = bakeAmbientOcclusion(loaded, r.ambientOcclusionSamples, r.ambientOcclusionDistance);
     key_ = key;
     const size_t count = std::max<size_t>(baked_->values.size(), 1);
-    buffer_ = gpu::createHostBuffer(ctx, count * sizeof(float), vk::BufferUsageFlagBits::eStorageBuffer);
-    if (!baked_->values.empty()) std::memcpy(buffer_.mapped, baked_->values.data(), baked_->values.size() * sizeof(float));
+    buffer_ =
+        gpu::createHostBuffer(ctx, count * sizeof(float), vk::BufferUsageFlagBits::eStorageBuffer);
+    if (!baked_->values.empty())
+        std::memcpy(buffer_.mapped, baked_->values.data(), baked_->values.size() * sizeof(float));
     return true;
 }
 
@@ -26,7 +28,8 @@ const BakedOcclusion* BakedOcclusionGpu::baked(const LoadedScene& loaded) const 
 
 vk::Buffer BakedOcclusionGpu::buffer(const gpu::Context& ctx) {
     if (!*buffer_.buffer) {
-        buffer_ = gpu::createHostBuffer(ctx, sizeof(float), vk::BufferUsageFlagBits::eStorageBuffer);
+        buffer_ =
+            gpu::createHostBuffer(ctx, sizeof(float), vk::BufferUsageFlagBits::eStorageBuffer);
         const float one = 1.0f;
         std::memcpy(buffer_.mapped, &one, sizeof one);
     }

@@ -383,8 +383,10 @@ void refreshScene(GpuScene& gpuScene, const LoadedScene& scene, const BakedOcclu
                         return glm::determinant(glm::mat3(j)) < 0.0f;
                     });
                 if (draw.facingPerVertex) draw.constants.normalMatrix[3][0] = 1.0f;
-                // Baked ambient occlusion: 1 + the instance's first value (exact in a float below 2^24).
-                if (const int64_t first = occlusion ? occlusion->firstOf(mi, ii, p) : -1; first >= 0 && first < (1 << 24))
+                // Baked ambient occlusion: 1 + the instance's first value (exact in a float below
+                // 2^24).
+                if (const int64_t first = occlusion ? occlusion->firstOf(mi, ii, p) : -1;
+                    first >= 0 && first < (1 << 24))
                     draw.constants.normalMatrix[3][1] = float(first + 1);
                 gpuScene.draws.push_back(draw);
                 if (prim.topology == Topology::Triangles)

@@ -33,7 +33,8 @@ double wallVisibility(double a) {
 }
 
 TEST(OcclusionClosedForm, AnOpenPlaneSeesEverything) {
-    const std::vector<OccluderMesh> meshes = {occluderQuad({-1, 0, -1}, {-1, 0, 1}, {1, 0, 1}, {1, 0, -1})};
+    const std::vector<OccluderMesh> meshes = {
+        occluderQuad({-1, 0, -1}, {-1, 0, 1}, {1, 0, 1}, {1, 0, -1})};
     const OcclusionTracer tracer(meshes);
     EXPECT_EQ(tracer.visibility({0, 1e-4f, 0}, {0, 1, 0}, kSamples, 1e-4f, 100.0f, 7), 1.0f);
 }
@@ -51,7 +52,8 @@ TEST(OcclusionClosedForm, AWallWithinTheMaximumDistanceFollowsTheChordArea) {
     for (const double ratio : {0.25, 0.5, 0.8}) {  // d / R
         const std::vector<OccluderMesh> meshes = {wallAt(1.0f, 100.0f)};
         const OcclusionTracer tracer(meshes);
-        const float v = tracer.visibility({0, 1e-4f, 0}, {0, 1, 0}, kSamples, 1e-4f, float(1.0 / ratio), 3);
+        const float v =
+            tracer.visibility({0, 1e-4f, 0}, {0, 1, 0}, kSamples, 1e-4f, float(1.0 / ratio), 3);
         EXPECT_NEAR(v, wallVisibility(ratio), kTolerance) << "d/R = " << ratio;
     }
 }
@@ -70,7 +72,8 @@ TEST(OcclusionClosedForm, TheFloorOfAnOpenBoxSeesTheOpeningsViewFactor) {
     const OcclusionTracer tracer(meshes);
     const double A = a / h, s = std::sqrt(1.0 + A * A);
     const double expected = 2.0 / std::numbers::pi * (2.0 * A / s * std::atan(A / s));
-    EXPECT_NEAR(tracer.visibility({0, 1e-4f, 0}, {0, 1, 0}, kSamples, 1e-4f, 1e3f, 5), expected, kTolerance);
+    EXPECT_NEAR(tracer.visibility({0, 1e-4f, 0}, {0, 1, 0}, kSamples, 1e-4f, 1e3f, 5), expected,
+                kTolerance);
 }
 
 TEST(OcclusionClosedForm, TheSameSeedGivesTheSameValueAndOtherSeedsAgreeStatistically) {
@@ -79,7 +82,8 @@ TEST(OcclusionClosedForm, TheSameSeedGivesTheSameValueAndOtherSeedsAgreeStatisti
     const float first = tracer.visibility({0, 1e-4f, 0}, {0, 1, 0}, 256, 1e-4f, 2.0f, 42);
     EXPECT_EQ(tracer.visibility({0, 1e-4f, 0}, {0, 1, 0}, 256, 1e-4f, 2.0f, 42), first);
     double mean = 0.0;
-    for (uint64_t seed = 0; seed < 64; ++seed) mean += tracer.visibility({0, 1e-4f, 0}, {0, 1, 0}, 256, 1e-4f, 2.0f, seed);
+    for (uint64_t seed = 0; seed < 64; ++seed)
+        mean += tracer.visibility({0, 1e-4f, 0}, {0, 1, 0}, 256, 1e-4f, 2.0f, seed);
     EXPECT_NEAR(mean / 64.0, wallVisibility(0.5), kTolerance);
 }
 

@@ -44,8 +44,10 @@ Scene sphereOnPlane(bool ambientOcclusion, DebugView view) {
 
 // The baked value at world point p on the plane: its triangle's vertex values, interpolated.
 float planeBakeAt(const BakedOcclusion& baked, glm::vec3 p) {
-    const float u = (p.x / kPlaneScale + 1.0f) * 0.5f * kCells, w = (p.z / kPlaneScale + 1.0f) * 0.5f * kCells;
-    const int i = std::clamp(int(std::floor(u)), 0, kCells - 1), j = std::clamp(int(std::floor(w)), 0, kCells - 1);
+    const float u = (p.x / kPlaneScale + 1.0f) * 0.5f * kCells,
+                w = (p.z / kPlaneScale + 1.0f) * 0.5f * kCells;
+    const int i = std::clamp(int(std::floor(u)), 0, kCells - 1),
+              j = std::clamp(int(std::floor(w)), 0, kCells - 1);
     const float fx = u - float(i), fz = w - float(j);
     const int64_t first = baked.firstOf(0, 0, 0);
     auto at = [&](int ci, int cj) { return baked.values[size_t(first + cj * (kCells + 1) + ci)]; };
@@ -70,7 +72,8 @@ TEST(BakedOcclusionRender, TheViewEqualsTheCpuBakeInterpolatedOverThePlane) {
             const test::Ray ray = test::pixelRay(cam, x, y, kSize, kSize);
             if (ray.dir.y >= 0.0f) continue;
             const glm::vec3 hit = ray.origin + ray.dir * (-ray.origin.y / ray.dir.y);
-            if (std::abs(hit.x) > 0.98f * kPlaneScale || std::abs(hit.z) > 0.98f * kPlaneScale) continue;
+            if (std::abs(hit.x) > 0.98f * kPlaneScale || std::abs(hit.z) > 0.98f * kPlaneScale)
+                continue;
             // Not on or near the sphere's silhouette (its tessellation is not the exact sphere).
             const glm::vec3 o = ray.origin - glm::vec3(0.0f, 1.0f, 0.0f);
             const float b = glm::dot(o, ray.dir), c = glm::dot(o, o) - 1.1f * 1.1f;
@@ -94,9 +97,11 @@ TEST(BakedOcclusionRender, UnderAUniformSkyTheFinalImageIsScaledByTheBakedValue)
     double worst = 0.0;
     for (int y = 0; y < kSize; ++y)
         for (int x = 0; x < kSize; ++x) {
-            const glm::vec4 a = test::pixel(off, x, y), b = test::pixel(on, x, y), v = test::pixel(ao, x, y);
+            const glm::vec4 a = test::pixel(off, x, y), b = test::pixel(on, x, y),
+                            v = test::pixel(ao, x, y);
             if (a.a < 1.0f) continue;
-            for (int c = 0; c < 3; ++c) worst = std::max(worst, double(std::abs(b[c] - a[c] * v.r)));
+            for (int c = 0; c < 3; ++c)
+                worst = std::max(worst, double(std::abs(b[c] - a[c] * v.r)));
             ++judged;
         }
     EXPECT_GT(judged, kSize * kSize / 3);
@@ -108,7 +113,8 @@ TEST(BakedOcclusionRender, OffRendersTheSameAsBeforeAndTheViewIsOne) {
     const Image view = test::render(sphereOnPlane(false, DebugView::AmbientOcclusion));
     for (int y = 0; y < kSize; ++y)
         for (int x = 0; x < kSize; ++x)
-            if (test::pixel(view, x, y).a > 0.0f) ASSERT_EQ(test::pixel(view, x, y).r, 1.0f) << x << "," << y;
+            if (test::pixel(view, x, y).a > 0.0f)
+                ASSERT_EQ(test::pixel(view, x, y).r, 1.0f) << x << "," << y;
 }
 
 TEST(BakedOcclusionRender, AMaterialWithAnOcclusionTextureKeepsItsTexture) {
