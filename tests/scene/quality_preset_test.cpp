@@ -41,7 +41,9 @@ TEST(QualityPreset, DraftAndFinalTradeTimeForFidelity) {
 TEST(QualityPreset, ThesisTurnsEveryAddedTermOff) {
     const RenderSettings t = renderOf(R"({"quality": "thesis"})");
     EXPECT_FALSE(t.multipleScattering || t.specularAntiAliasing || t.specularOcclusion || t.horizonOcclusion ||
-                 t.iblDiffuse || t.shadows);
+                 t.iblDiffuse || t.shadows || t.ambientOcclusion);
+    EXPECT_TRUE(renderOf(R"({"ambientOcclusion": true, "quality": "thesis"})").ambientOcclusion)
+        << "a key given beside the preset still wins";
     EXPECT_EQ(t.supersample, 1);
 }
 
@@ -69,6 +71,30 @@ TEST(QualityPreset, DumpKeepsThePresetAndItsChanges) {
     EXPECT_TRUE(back.specularOcclusion);
     EXPECT_EQ(back.shadowSoftness, 3.0f);
     EXPECT_EQ(back.shadowMapSize, 2048) << "final's, from the preset";
+}
+
+TEST(QualityPreset, AmbientOcclusionSettingsParseDumpAndRejectOutOfRange) {
+    const RenderSettings r =
+        renderOf(R"({"ambientOcclusion": true, "ambientOcclusionSamples": 32, "ambientOcclusionDistance": 0.25})");
+    EXPECT_TRUE(r.ambientOcclusion);
+    EXPECT_EQ(r.ambientOcclusionSamples, 32);
+    EXPECT_EQ(r.ambientOcclusionDistance, 0.25f);
+    EXPECT_FALSE(renderOf("{}").ambientOcclusion) << "opt-in (docs/shading.md, Baked ambient occlusion)";
+    Scene scene;
+    scene.render = r;
+    const RenderSettings back = parseScene(sceneToJson(scene), {}, {}).render;
+    EXPECT_TRUE(back.ambientOcclusion);
+    EXPECT_EQ(back.ambientOcclusionSamples, 32);
+    EXPECT_EQ(back.ambientOcclusionDistance, 0.25f);
+    for (const char* bad : {R"({"ambientOcclusionSamples": 0})", R"({"ambientOcclusionDistance": 0})",
+                            R"({"ambientOcclusion": "yes"})"}) {
+        try {
+            renderOf(bad);
+            ADD_FAILURE() << "accepted " << bad;
+        } catch (const std::exception& e) {
+            EXPECT_NE(std::string(e.what()).find("/render/ambientOcclusion"), std::string::npos) << e.what();
+        }
+    }
 }
 
 TEST(QualityPreset, MisspelledPresetSuggestsTheRightOne) {
