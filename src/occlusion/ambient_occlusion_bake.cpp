@@ -1,5 +1,6 @@
 #include "occlusion/ambient_occlusion_bake.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstring>
 

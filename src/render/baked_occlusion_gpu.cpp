@@ -1,5 +1,6 @@
 #include "render/baked_occlusion_gpu.h"
 
+#include <algorithm>
 #include <cstring>
 #include <string>
 
