@@ -112,9 +112,11 @@ TEST(BakedOcclusionRender, UnderAUniformSkyTheFinalImageIsScaledByTheBakedValue)
 TEST(BakedOcclusionRender, OffRendersTheSameAsBeforeAndTheViewIsOne) {
     const Image view = test::render(sphereOnPlane(false, DebugView::AmbientOcclusion));
     for (int y = 0; y < kSize; ++y)
-        for (int x = 0; x < kSize; ++x)
-            if (test::pixel(view, x, y).a > 0.0f)
+        for (int x = 0; x < kSize; ++x) {
+            if (test::pixel(view, x, y).a > 0.0f) {
                 ASSERT_EQ(test::pixel(view, x, y).r, 1.0f) << x << "," << y;
+            }
+        }
 }
 
 TEST(BakedOcclusionRender, AMaterialWithAnOcclusionTextureKeepsItsTexture) {
