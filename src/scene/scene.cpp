@@ -23,7 +23,9 @@ void applyQualityPreset(RenderSettings& r, Quality quality) {
     const bool thesis = quality == Quality::Thesis;
     r.multipleScattering = r.horizonOcclusion = r.iblDiffuse = !thesis;
     r.specularAntiAliasing = r.specularOcclusion = false;
-    r.ambientOcclusion = false;  // baked AO: opt-in (docs/shading.md, "Baked ambient occlusion")
+    // Baked AO measured better against Cycles (docs/shading.md, "Baked ambient occlusion") but costs
+    // a bake of ~1 s per 12k vertices on two cores: on in `final` only.
+    r.ambientOcclusion = quality == Quality::Final;
     r.ambientOcclusionSamples = 128;
     r.ambientOcclusionDistance = 0.5f;
     r.shadows = !thesis;  // the thesis has no shadows

@@ -34,6 +34,8 @@ TEST(QualityPreset, DraftAndFinalTradeTimeForFidelity) {
     EXPECT_GT(final.iblSamples, 16);
     EXPECT_GT(final.prefilterSamples, 64);
     EXPECT_TRUE(final.multipleScattering);
+    EXPECT_TRUE(final.ambientOcclusion) << "baked AO: measured better, cost small beside final's render";
+    EXPECT_FALSE(draft.ambientOcclusion);
     EXPECT_LT(draft.shadowMapSize, renderOf("{}").shadowMapSize);
     EXPECT_GT(final.shadowMapSize, renderOf("{}").shadowMapSize);
 }
