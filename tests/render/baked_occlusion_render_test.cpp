@@ -113,8 +113,9 @@ TEST(BakedOcclusionRender, OffRendersTheSameAsBeforeAndTheViewIsOne) {
     const Image view = test::render(sphereOnPlane(false, DebugView::AmbientOcclusion));
     for (int y = 0; y < kSize; ++y)
         for (int x = 0; x < kSize; ++x) {
-            if (test::pixel(view, x, y).a > 0.0f) {
-                ASSERT_EQ(test::pixel(view, x, y).r, 1.0f) << x << "," << y;
+            const glm::vec4 p = test::pixel(view, x, y);
+            if (p.a > 0.0f) {
+                ASSERT_NEAR(p.r, p.a, 1e-6f) << x << "," << y;  // premultiplied: 1 × coverage
             }
         }
 }
