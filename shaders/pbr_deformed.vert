@@ -29,6 +29,7 @@ layout(location = 5) out vec4 outColor;
 layout(location = 6) flat out vec2 outFacing;  // x facing sign, y 1: cull in the fragment shader
 // The model's scale, |det|^(1/3) of its 3x3: KHR_materials_volume's thickness is in model units.
 layout(location = 7) flat out float outThicknessScale;
+layout(location = 8) out float outBakedOcclusion;  // skinned and morphed meshes are not baked
 
 void main() {
     const uint v = uint(gl_VertexIndex);
@@ -52,4 +53,5 @@ void main() {
     outThicknessScale = pow(abs(determinant(mat3(instanceModel))), 1.0 / 3.0);
     gl_Position = frame.viewProj * world;
     gl_PointSize = 1.0;  // POINTS are 1 px (glTF's recommendation); undefined unless written
+    outBakedOcclusion = 1.0;
 }

@@ -17,6 +17,7 @@ PBR_CONST int kBindingLights = 4;        // storage buffer of GpuLight, FrameUni
 PBR_CONST int kBindingShadowMap = 5;     // depth array, one layer per shadow view (compare sampler)
 PBR_CONST int kBindingShadowViews = 6;   // storage buffer of ShadowView, one per layer
 PBR_CONST int kBindingBackdrop = 7;      // the opaque scene behind transmissive surfaces, with mips
+PBR_CONST int kBindingAmbientOcclusion = 8;  // storage buffer of baked per-vertex AO (pbr.vert)
 PBR_CONST int kBindingMaterialUniforms = 0;
 PBR_CONST int kBindingMaterialTextures = 1;  // array of kTextureSlotCount
 PBR_CONST int kTextureSlotCount = 15;

@@ -33,6 +33,7 @@ PBR_CONST int kViewClearcoat = 22;           // KHR_materials_clearcoat: the coa
 PBR_CONST int kViewSheen = 23;               // KHR_materials_sheen: the sheen's reflection
 PBR_CONST int kViewAnisotropy = 24;          // KHR_materials_anisotropy: the direction (world), t·0.5 + 0.5
 PBR_CONST int kViewTransmission = 25;        // KHR_materials_transmission: the light through the surface
+PBR_CONST int kViewAmbientOcclusion = 26;    // the baked per-vertex ambient occlusion (1 where none)
 
 // Shading features (FrameUniforms.features.x bits): each term beyond the thesis's pipeline can be
 // switched off, so the thesis stays reproducible exactly (docs/shading.md).
@@ -40,6 +41,7 @@ PBR_CONST int kFeatureMultipleScattering = 1;
 PBR_CONST int kFeatureSpecularAntiAliasing = 2;
 PBR_CONST int kFeatureSpecularOcclusion = 4;
 PBR_CONST int kFeatureHorizonOcclusion = 8;
+PBR_CONST int kFeatureAmbientOcclusion = 16;
 
 // IBL modes (pbr::IblMode).
 PBR_CONST int kIblImportance = 0;

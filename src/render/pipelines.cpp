@@ -46,7 +46,11 @@ vk::raii::DescriptorSetLayout frameSetLayout(const vk::raii::Device& device) {
         vk::DescriptorSetLayoutBinding{.binding = Bindings::kBackdrop,
                                        .descriptorType = vk::DescriptorType::eCombinedImageSampler,
                                        .descriptorCount = 1,
-                                       .stageFlags = Stage::eFragment}};
+                                       .stageFlags = Stage::eFragment},
+        vk::DescriptorSetLayoutBinding{.binding = Bindings::kAmbientOcclusion,
+                                       .descriptorType = vk::DescriptorType::eStorageBuffer,
+                                       .descriptorCount = 1,
+                                       .stageFlags = Stage::eVertex}};
     return device.createDescriptorSetLayout({.bindingCount = uint32_t(bindings.size()), .pBindings = bindings.data()});
 }
 

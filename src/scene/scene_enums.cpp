@@ -56,7 +56,8 @@ const EnumTable<DebugView>& debugViewNames() {
         {DebugView::Clearcoat, "clearcoat"},
         {DebugView::Sheen, "sheen"},
         {DebugView::Anisotropy, "anisotropy"},
-        {DebugView::Transmission, "transmission"}};
+        {DebugView::Transmission, "transmission"},
+        {DebugView::AmbientOcclusion, "ambient-occlusion"}};
     return t;
 }
 
