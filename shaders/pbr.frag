@@ -3,6 +3,7 @@
 #include "shared/gpu_types.h"
 #include "shared/brdf.h"
 #include "shared/ibl.glsl"
+#include "shared/iridescence.h"
 #include "shared/material_layers.h"
 #include "shared/shading_terms.glsl"
 
@@ -92,6 +93,11 @@ void main() {
     float NoV = max(dot(n, v), kMinDot);
     vec3 f0 = layeredF0(s.baseColor, s.metallic, s.dielectricF0, s.specularWeight);
     vec3 f90 = layeredF90(s.metallic, s.specularWeight);
+    // KHR_materials_iridescence: the film's Fresnel F_film at n·v (iridescence.h, as the Sample
+    // Viewer evaluates it once per pixel) replaces the base's Fresnel by the share `film`.
+    float film = s.iridescence > 0.0 ? s.iridescence : 0.0;
+    vec3 filmF = film > 0.0 ? iridescentFresnel(material.iridescence.y, NoV, s.iridescenceThickness, f0, f90) : vec3(0.0);
+    vec3 compensationF0 = mix(f0, filmF, film);  // the specular lobe's F0 for its compensation
     int features = frame.features.x;
     float roughness = s.roughness;  // after specular anti-aliasing (the material's is s.roughness)
     float coatRoughness = s.clearcoatRoughness;
@@ -107,7 +113,7 @@ void main() {
     float alphaR = roughness * roughness;
     bool multipleScattering = (features & kFeatureMultipleScattering) != 0;
     vec3 compensation = vec3(1.0);  // of the lights' and split-sum's specular (the BRDF table's Ess)
-    if (multipleScattering && frame.features.y != 0) compensation = energyCompensation(brdfLut, f0, NoV, roughness);
+    if (multipleScattering && frame.features.y != 0) compensation = energyCompensation(brdfLut, compensationF0, NoV, roughness);
     vec3 iblCompensation = compensation;
 
     // The layers (shared/material_layers.h); their albedo tables are bound whenever a material
@@ -131,15 +137,21 @@ void main() {
     layered.anisotropy = s.anisotropy;
     layered.anisotropicT = s.anisotropicT;
     layered.anisotropicB = s.anisotropicB;
+    layered.iridescence = film;
+    layered.iridescenceFresnel = filmF;
     float coatNoV = max(dot(s.clearcoatNormal, v), kMinDot);
+    // The coat's lobe gets the base's multiple-scattering compensation (F0 0.04), and what it
+    // passes on is 1 − its compensated albedo, so coat + base still reflect at most 1.
+    float coatCompensation = 1.0;
+    layered.clearcoatAlbedoV = 0.0;
     if (s.clearcoat > 0.0) {
         vec2 ab = brdfTable(coatNoV, coatRoughness).rg;
+        if (multipleScattering) coatCompensation = energyCompensation(vec3(kClearcoatF0), ab.x + ab.y).x;
         layered.clearcoatAlbedoV = kClearcoatF0 * ab.x + ab.y;
-    } else {
-        layered.clearcoatAlbedoV = 0.0;
     }
+    layered.clearcoatCompensation = coatCompensation;
     // What reaches the base (and, for the coat's share, the sheen) of light from the environment.
-    float coatPasses = clearcoatScaling(s.clearcoat, layered.clearcoatAlbedoV);
+    float coatPasses = clearcoatPasses(layered);
     float basePasses = coatPasses * (sheen ? sheenScaling(s.sheenColor, layered.sheenAlbedoV) : 1.0);
 
     vec3 directDiffuse = vec3(0.0), directSpecular = vec3(0.0), directSheen = vec3(0.0), directCoat = vec3(0.0);
@@ -156,7 +168,7 @@ void main() {
         if (NoL <= 0.0 && (s.clearcoat <= 0.0 || dot(s.clearcoatNormal, l) <= 0.0)) continue;
         if (i == 0 && NoL > 0.0) {
             vec3 h = normalize(l + v);
-            firstF = F_SchlickSG(f0, f90, max(dot(v, h), 0.0));
+            firstF = mix(F_SchlickSG(f0, f90, max(dot(v, h), 0.0)), filmF, film);
             firstD = D_GGX(max(dot(n, h), 0.0), alphaR);
             firstG = G_Smith(NoL, NoV, kPunctual(roughness));
         }
@@ -184,32 +196,39 @@ void main() {
         // Sample Viewer and Filament do): an isotropic lobe about it stands in for the stretched one.
         vec3 lobeNormal = s.anisotropy > 0.0 ? anisotropicBentNormal(n, v, s.anisotropicT, s.anisotropicB, s.anisotropy, roughness) : n;
         if (splitSum)
-            iblSpecular = splitSumSpecular(prefilteredMap, brdfLut, lobeNormal, v, f0, f90, roughness, frame.shading.w, frame.env);
+            iblSpecular = splitSumSpecular(prefilteredMap, brdfLut, lobeNormal, v, f0, f90, filmF, film, roughness,
+                                           frame.shading.w, frame.env);
         else {
             float lobeAlbedo;
-            iblSpecular = importanceSampledSpecular(environmentMap, lobeNormal, v, f0, f90, roughness, uint(frame.shading.y),
-                                                    frame.shading.z, frame.env.w, frame.env, lobeAlbedo);
-            if (multipleScattering) iblCompensation = energyCompensation(f0, lobeAlbedo);
+            iblSpecular = importanceSampledSpecular(environmentMap, lobeNormal, v, f0, f90, filmF, film, roughness,
+                                                    uint(frame.shading.y), frame.shading.z, frame.env.w, frame.env,
+                                                    lobeAlbedo);
+            if (multipleScattering) iblCompensation = energyCompensation(compensationF0, lobeAlbedo);
         }
         iblSpecular *= iblCompensation * basePasses;
         // SH coefficients are in the environment's frame: rotate n the way the specular lookups do.
         vec3 irradiance = shIrradiance(frame.sh, environmentDirection(n, frame.env)) * frame.env.x;
         if (frame.modes.w != 0) {
-            vec3 kD = (vec3(1.0) - F_SchlickSG(f0, f90, NoV)) * (1.0 - s.metallic);
+            vec3 kD = mix(vec3(1.0) - F_SchlickSG(f0, f90, NoV), vec3(1.0 - maxComponent(filmF)), film) * (1.0 - s.metallic);
             iblDiffuse = kD * s.baseColor * irradiance * basePasses;
         }
         // The sheen lobe is broad: lit by the irradiance (exact in a uniform environment).
         if (sheen) iblSheen = s.sheenColor * layered.sheenAlbedoV * irradiance * coatPasses * s.occlusion;
         if (s.clearcoat > 0.0) {
             vec3 coatF0 = vec3(kClearcoatF0), coatF90 = vec3(1.0);
-            float unusedAlbedo;
-            iblCoat = splitSum
-                          ? splitSumSpecular(prefilteredMap, brdfLut, s.clearcoatNormal, v, coatF0, coatF90,
-                                             coatRoughness, frame.shading.w, frame.env)
-                          : importanceSampledSpecular(environmentMap, s.clearcoatNormal, v, coatF0, coatF90, coatRoughness,
-                                                      uint(frame.shading.y), frame.shading.z, frame.env.w, frame.env,
-                                                      unusedAlbedo);
-            iblCoat *= s.clearcoat * specularVisibility;
+            float coatLobeAlbedo;
+            float coatIblCompensation = coatCompensation;
+            if (splitSum) {
+                iblCoat = splitSumSpecular(prefilteredMap, brdfLut, s.clearcoatNormal, v, coatF0, coatF90, vec3(0.0), 0.0,
+                                           coatRoughness, frame.shading.w, frame.env);
+            } else {
+                iblCoat = importanceSampledSpecular(environmentMap, s.clearcoatNormal, v, coatF0, coatF90, vec3(0.0), 0.0,
+                                                    coatRoughness, uint(frame.shading.y), frame.shading.z, frame.env.w,
+                                                    frame.env, coatLobeAlbedo);
+                // As the base's lobe: the same samples' Ess, so a furnace sees no amplified noise.
+                if (multipleScattering) coatIblCompensation = energyCompensation(coatF0, coatLobeAlbedo).x;
+            }
+            iblCoat *= s.clearcoat * coatIblCompensation * specularVisibility;
         }
         iblDiffuse *= s.occlusion;
         iblSpecular *= specularVisibility;
@@ -250,6 +269,7 @@ void main() {
         case kViewAmbient: color = ambient; break;
         case kViewClearcoat: color = directCoat + iblCoat; break;
         case kViewSheen: color = directSheen + iblSheen; break;
+        case kViewIridescence: color = filmF; break;
         case kViewAnisotropy: color = s.anisotropy > 0.0 ? s.anisotropicT * 0.5 + 0.5 : vec3(0.0); break;
         case kViewDepth: {
             float dist = length(frame.cameraPos.xyz - inWorldPos);

@@ -12,7 +12,7 @@
 namespace pbr::shader {
 using glm::clamp; using glm::dot; using glm::exp2; using glm::max; using glm::min; using glm::mix;
 using glm::normalize; using glm::sqrt; using glm::cross; using glm::abs; using glm::pow;
-using glm::cos; using glm::sin; using glm::log2;
+using glm::cos; using glm::sin; using glm::log2; using glm::exp; using glm::step; using glm::smoothstep;
 using glm::vec2; using glm::vec3; using glm::vec4; using glm::mat3; using glm::mat4;
 using glm::ivec4; using glm::uvec4; using uint = unsigned int;
 PBR_FN float fract(float x) { return x - std::floor(x); }

@@ -18,7 +18,7 @@ PBR_CONST int kBindingShadowMap = 5;     // depth array, one layer per shadow vi
 PBR_CONST int kBindingShadowViews = 6;   // storage buffer of ShadowView, one per layer
 PBR_CONST int kBindingMaterialUniforms = 0;
 PBR_CONST int kBindingMaterialTextures = 1;  // array of kTextureSlotCount
-PBR_CONST int kTextureSlotCount = 13;
+PBR_CONST int kTextureSlotCount = 15;
 // IBL pre-computation (compute): source cube and target storage image.
 PBR_CONST int kBindingPrefilterSource = 0;
 PBR_CONST int kBindingPrefilterTarget = 1;
@@ -85,6 +85,8 @@ PBR_CONST int kTexSheenRoughness = 9;      // .a × sheen roughness
 PBR_CONST int kTexSpecular = 10;           // .a × specular factor
 PBR_CONST int kTexSpecularColor = 11;      // .rgb (sRGB) × specular colour
 PBR_CONST int kTexAnisotropy = 12;         // .rg direction (tangent space, [-1, 1]), .b × strength
+PBR_CONST int kTexIridescence = 13;        // .r × iridescence factor
+PBR_CONST int kTexIridescenceThickness = 14;  // .g: mix(thickness minimum, maximum, g)
 
 struct MaterialUniforms {
     vec4 baseColorFactor;
@@ -99,6 +101,8 @@ struct MaterialUniforms {
     ivec4 texCoordC;      // UV set of clearcoat, clearcoat roughness, clearcoat normal, sheen colour
     ivec4 texCoordD;      // UV set of sheen roughness, specular, specular colour, anisotropy
     vec4 anisotropy;      // KHR_materials_anisotropy: x strength, y cos(rotation), z sin(rotation)
+    vec4 iridescence;     // KHR_materials_iridescence: x factor, y film IOR, z/w thickness min/max (nm)
+    ivec4 texCoordE;      // UV set of iridescence, iridescence thickness
     vec4 uvTransform[2 * kTextureSlotCount]; // per slot two rows of the 3x3 KHR_texture_transform matrix
 };
 

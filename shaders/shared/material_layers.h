@@ -5,6 +5,9 @@
 // - KHR_materials_sheen: a Charlie-distribution lobe over the base, which keeps
 //   1 − max(sheenColor)·E_sheen of the base (the extension's albedo scaling);
 // - KHR_materials_anisotropy stretches the base's GGX lobe along a tangent direction;
+// - KHR_materials_iridescence replaces the base's Fresnel by a thin film's (iridescence.h), mixed
+//   by the iridescence factor, and keeps 1 − max(F_film) of the base's diffuse (the extension's
+//   rgb_mix);
 // - KHR_materials_clearcoat: a GGX lobe of IOR 1.5 over both, which keeps 1 − factor·E_coat.
 // E_sheen and E_coat are the layers' directional albedos (tables on the device); the layering is
 // then energy conserving by construction: a layer reflects E and passes on at most 1 − E.
@@ -106,8 +109,22 @@ PBR_FN float maxComponent(vec3 c) { return max(c.x, max(c.y, c.z)); }
 // the smaller of the view's and the light's (both directions cross the sheen).
 PBR_FN float sheenScaling(vec3 sheenColor, float albedo) { return 1.0f - maxComponent(sheenColor) * albedo; }
 
-// What the coat passes on to everything under it: 1 − factor·E_coat(n_c·v).
+// What a coat of albedo E passes on: 1 − factor·E.
 PBR_FN float clearcoatScaling(float factor, float albedo) { return 1.0f - factor * albedo; }
+
+// Multiple-scattering energy compensation (Kulla & Conty 2017; Fdez-Agüera 2019, as Filament):
+// single-scattering GGX reflects only Ess of a white furnace (the lobe with F = 1), the rest is
+// light that would bounce between microfacets. Scaling a lobe by 1 + F0·(1/Ess − 1) returns it,
+// tinted by F0: a white metal reflects 1 at every roughness. The base's and the coat's lobes.
+PBR_FN vec3 energyCompensation(vec3 f0, float ess) {
+    return vec3(1.0f) + f0 * (1.0f / max(ess, 1e-4f) - 1.0f);
+}
+
+// The base's diffuse under an iridescent film (the extension's rgb_mix): Lambert keeping
+// 1 − max(F_film) of the light, so that no channel of film + diffuse exceeds what arrives.
+PBR_FN vec3 filmDiffuseBrdf(vec3 baseColor, float metallic, vec3 filmFresnel) {
+    return (1.0f - maxComponent(filmFresnel)) * (1.0f - metallic) * baseColor / kPi;
+}
 
 // Everything the layers need at one surface point, besides the directions.
 struct LayeredSurface {
@@ -125,11 +142,20 @@ struct LayeredSurface {
     float clearcoat;       // factor × texture
     float clearcoatRoughness;
     vec3 clearcoatNormal;
-    float clearcoatAlbedoV;  // E_coat(n_c·v, clearcoat roughness)
+    float clearcoatAlbedoV;       // E_coat(n_c·v, clearcoat roughness), single scattering
+    float clearcoatCompensation;  // multiple-scattering factor of the coat's lobe (1: none)
+    float iridescence;        // KHR_materials_iridescence factor × texture (0: the core's Fresnel)
+    vec3 iridescenceFresnel;  // F_film(n·v) of iridescence.h
     float anisotropy;      // KHR_materials_anisotropy strength (0: isotropic, the core's D)
     vec3 anisotropicT;     // the anisotropy direction, unit, ⟂ n
     vec3 anisotropicB;     // n × t
 };
+
+// What the coat passes on to everything under it: 1 − factor·E_coat·compensation (its albedo with
+// the multiple scattering its lobe gets back), so coat + base never reflect more than arrives.
+PBR_FN float clearcoatPasses(LayeredSurface s) {
+    return clearcoatScaling(s.clearcoat, s.clearcoatAlbedoV * s.clearcoatCompensation);
+}
 
 // What the layers reflect toward v of light arriving from l, per unit irradiance at normal
 // incidence: each lobe's f·(n·l) with its own normal's cosine, split as the debug views split it.
@@ -149,10 +175,17 @@ PBR_FN LayerReflectance layeredReflectance(LayeredSurface s, vec3 l, vec3 v, flo
     r.coat = vec3(0.0f);
     float NoL = dot(s.n, l);
     float NoV = max(dot(s.n, v), kMinDot);
-    float coatPasses = clearcoatScaling(s.clearcoat, s.clearcoatAlbedoV);
+    float coatPasses = clearcoatPasses(s);
     if (NoL > 0.0f) {
         vec3 h = normalize(l + v);
         vec3 F = F_SchlickSG(s.f0, s.f90, max(dot(v, h), 0.0f));
+        vec3 diffuse =
+            diffuseBrdfWeighted(s.baseColor, s.f0, s.metallic, s.specularWeight, NoL, NoV);
+        if (s.iridescence > 0.0f) {
+            F = mix(F, s.iridescenceFresnel, s.iridescence);
+            diffuse = mix(diffuse, filmDiffuseBrdf(s.baseColor, s.metallic, s.iridescenceFresnel),
+                          s.iridescence);
+        }
         float alpha = s.roughness * s.roughness;
         float D = s.anisotropy > 0.0f ? D_GGXAnisotropic(max(dot(s.n, h), 0.0f), dot(s.anisotropicT, h), dot(s.anisotropicB, h),
                                                          anisotropicAlphaT(alpha, s.anisotropy), max(alpha, 1e-3f))
@@ -163,11 +196,12 @@ PBR_FN LayerReflectance layeredReflectance(LayeredSurface s, vec3 l, vec3 v, flo
             under *= min(sheenScaling(s.sheenColor, s.sheenAlbedoV), sheenScaling(s.sheenColor, sheenAlbedoL));
             r.sheen = s.sheenColor * (sheenBrdf(s.n, l, v, s.sheenRoughness) * NoL * coatPasses);
         }
-        r.diffuse = diffuseBrdfWeighted(s.baseColor, s.f0, s.metallic, s.specularWeight, NoL, NoV) * (NoL * under);
+        r.diffuse = diffuse * (NoL * under);
         r.specular = specularBrdf(F, D, G, NoL, NoV) * s.specularCompensation * (NoL * under);
     }
     if (s.clearcoat > 0.0f)
-        r.coat = vec3(s.clearcoat * clearcoatBrdf(s.clearcoatNormal, l, v, s.clearcoatRoughness) *
+        r.coat = vec3(s.clearcoat * s.clearcoatCompensation *
+                      clearcoatBrdf(s.clearcoatNormal, l, v, s.clearcoatRoughness) *
                       max(dot(s.clearcoatNormal, l), 0.0f));
     return r;
 }

@@ -40,6 +40,8 @@ struct Surface {
     float anisotropy;      // 0 without the extension or without a tangent frame
     vec3 anisotropicT;     // unit, ⟂ n (zero when anisotropy is 0)
     vec3 anisotropicB;
+    float iridescence;     // KHR_materials_iridescence factor × texture .r
+    float iridescenceThickness;  // nm
 };
 
 // A tangent-space normal-map texel of `slot` in the frame (t, b, n), its xy scaled by `scale`.
@@ -67,6 +69,13 @@ void readLayers(inout Surface s) {
     s.sheenRoughness = material.sheen.w;
     if (hasTexture(kTexSheenRoughness)) s.sheenRoughness *= sampleSlot(kTexSheenRoughness, material.texCoordD.x).a;
     s.sheenRoughness = clamp(s.sheenRoughness, 0.0, 1.0);
+    s.iridescence = material.iridescence.x;
+    if (material.iridescence.x > 0.0 && hasTexture(kTexIridescence))
+        s.iridescence *= sampleSlot(kTexIridescence, material.texCoordE.x).r;
+    float thicknessMix = 1.0;  // the maximum without a texture
+    if (material.iridescence.x > 0.0 && hasTexture(kTexIridescenceThickness))
+        thicknessMix = sampleSlot(kTexIridescenceThickness, material.texCoordE.y).g;
+    s.iridescenceThickness = mix(material.iridescence.z, material.iridescence.w, thicknessMix);
 }
 
 // KHR_materials_anisotropy: the direction (texture .rg in tangent space, else the tangent),

@@ -32,6 +32,7 @@ PBR_CONST int kViewShadow = 21;              // shadow-map visibility of the fir
 PBR_CONST int kViewClearcoat = 22;           // KHR_materials_clearcoat: the coat's reflection
 PBR_CONST int kViewSheen = 23;               // KHR_materials_sheen: the sheen's reflection
 PBR_CONST int kViewAnisotropy = 24;          // KHR_materials_anisotropy: the direction (world), t·0.5 + 0.5
+PBR_CONST int kViewIridescence = 25;         // KHR_materials_iridescence: the film's Fresnel at n·v
 
 // Shading features (FrameUniforms.features.x bits): each term beyond the thesis's pipeline can be
 // switched off, so the thesis stays reproducible exactly (docs/shading.md).

@@ -20,14 +20,8 @@ float toksvigAlpha2(float alpha2, float meanNormalLength) {
     return clamp(alpha2 + max((1.0 - len) / len - 0.01, 0.0), 0.0, 1.0);
 }
 
-// Multiple-scattering energy compensation (Kulla & Conty 2017; Fdez-Agüera 2019, as Filament):
-// single-scattering GGX reflects only Ess = A + B of a white furnace (the split-sum table), the
-// rest is light that would bounce between microfacets. Scaling the specular lobe by
-// 1 + F0·(1/Ess − 1) returns it, tinted by F0: white metal reflects 1 at every roughness.
-vec3 energyCompensation(vec3 f0, float ess) {
-    return vec3(1.0) + f0 * (1.0 / max(ess, 1e-4) - 1.0);
-}
-
+// Multiple-scattering energy compensation (material_layers.h) with Ess = A + B from the split-sum
+// table.
 vec3 energyCompensation(sampler2D brdfTable, vec3 f0, float NoV, float roughness) {
     vec2 ab = texture(brdfTable, vec2(NoV, roughness)).rg;
     return energyCompensation(f0, ab.x + ab.y);

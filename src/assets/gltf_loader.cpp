@@ -26,9 +26,10 @@ namespace pbr {
 namespace {
 
 // Extensions whose data this loader reads; every other one is ignored (or rejected if required).
-constexpr std::array<std::string_view, 14> kSupportedExtensions = {
+constexpr std::array<std::string_view, 15> kSupportedExtensions = {
     "EXT_mesh_gpu_instancing", "EXT_meshopt_compression", "KHR_draco_mesh_compression", "KHR_lights_punctual",
-    "KHR_materials_anisotropy", "KHR_materials_clearcoat", "KHR_materials_emissive_strength", "KHR_materials_ior", "KHR_materials_sheen",
+    "KHR_materials_anisotropy", "KHR_materials_clearcoat", "KHR_materials_emissive_strength", "KHR_materials_ior",
+    "KHR_materials_iridescence", "KHR_materials_sheen",
     "KHR_materials_specular", "KHR_materials_unlit", "KHR_materials_variants", "KHR_mesh_quantization",
     "KHR_texture_transform"};
 

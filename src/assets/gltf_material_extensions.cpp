@@ -100,6 +100,18 @@ void readAnisotropy(const ExtensionReader& r, TextureSlotBuilder& slots, Materia
     out.anisotropy.texture = r.texture(slots, "anisotropyTexture");
 }
 
+void readIridescence(const ExtensionReader& r, TextureSlotBuilder& slots, Material& out) {
+    out.iridescence.factor = r.number("iridescenceFactor", 0.0f, 0.0f, 1.0f);
+    out.iridescence.texture = r.texture(slots, "iridescenceTexture");
+    out.iridescence.ior = r.number("iridescenceIor", 1.3f, 1.0f, kNoLimit);
+    // Thicknesses in nm; the minimum may exceed the maximum (the texture then runs backwards).
+    out.iridescence.thicknessMinimum =
+        r.number("iridescenceThicknessMinimum", 100.0f, 0.0f, kNoLimit);
+    out.iridescence.thicknessMaximum =
+        r.number("iridescenceThicknessMaximum", 400.0f, 0.0f, kNoLimit);
+    out.iridescence.thicknessTexture = r.texture(slots, "iridescenceThicknessTexture");
+}
+
 }  // namespace
 
 void readMaterialExtensions(const Context& ctx, const tinygltf::Material& m, const std::string& where,
@@ -115,6 +127,8 @@ void readMaterialExtensions(const Context& ctx, const tinygltf::Material& m, con
         else if (name == "KHR_materials_clearcoat") readClearcoat(r, slots, out);
         else if (name == "KHR_materials_sheen") readSheen(r, slots, out);
         else if (name == "KHR_materials_anisotropy") readAnisotropy(r, slots, out);
+        else if (name == "KHR_materials_iridescence")
+            readIridescence(r, slots, out);
     }
 }
 

@@ -1,5 +1,6 @@
 // The KHR_materials_* extensions pbrender renders (emissive_strength, unlit, ior, specular,
-// clearcoat, sheen, anisotropy) → the layers of pbr::Material, validated against each extension's schema.
+// clearcoat, sheen, anisotropy, iridescence) → the layers of pbr::Material, validated against each
+// extension's schema.
 #pragma once
 
 #include "assets/gltf_context.h"

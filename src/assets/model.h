@@ -105,6 +105,13 @@ struct Material {
         float rotation = 0.0f;  // radians, counter-clockwise from the tangent
         TextureSlot texture;    // .rg direction in [-1, 1] (tangent space), .b strength
     } anisotropy;
+    struct Iridescence {  // KHR_materials_iridescence: a thin dielectric film over the base
+        float factor = 0.0f;
+        float ior = 1.3f;                       // the film's IOR
+        float thicknessMinimum = 100.0f;        // nm, at thickness texture .g = 0
+        float thicknessMaximum = 400.0f;        // nm, at .g = 1 (and without the texture)
+        TextureSlot texture, thicknessTexture;  // factor .r, thickness .g
+    } iridescence;
 };
 
 // JOINTS_n/WEIGHTS_n of a skinned primitive: `sets` groups of four influences per vertex

@@ -10,6 +10,7 @@ nlohmann::json materialLayers(const Material& m) {
     if (m.clearcoat.factor > 0.0f) layers.push_back("clearcoat");
     if (m.sheen.colorFactor != glm::vec3(0.0f)) layers.push_back("sheen");
     if (m.anisotropy.strength > 0.0f || m.anisotropy.texture.present()) layers.push_back("anisotropy");
+    if (m.iridescence.factor > 0.0f) layers.push_back("iridescence");
     if (m.specular.factor != 1.0f || m.specular.colorFactor != glm::vec3(1.0f) || m.specular.texture.present() ||
         m.specular.colorTexture.present())
         layers.push_back("specular");

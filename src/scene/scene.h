@@ -42,8 +42,9 @@ struct MaterialOverride {
     std::optional<bool> doubleSided;
     // KHR_materials_* layers (docs/scene-format.md, Material overrides).
     std::optional<bool> unlit;
-    std::optional<float> ior, specularFactor, clearcoatFactor, clearcoatRoughnessFactor, sheenRoughnessFactor,
-        anisotropyStrength;
+    std::optional<float> ior, specularFactor, clearcoatFactor, clearcoatRoughnessFactor,
+        sheenRoughnessFactor, anisotropyStrength, iridescenceFactor, iridescenceIor;
+    std::optional<glm::vec2> iridescenceThickness;  // [minimum, maximum] nm
     std::optional<glm::vec3> specularColorFactor, sheenColorFactor;
     // Texture replacements: resolved absolute paths of image files.
     std::optional<std::filesystem::path> baseColorTexture, metallicRoughnessTexture,
@@ -162,6 +163,7 @@ enum class DebugView {
     Clearcoat = shader::kViewClearcoat,
     Sheen = shader::kViewSheen,
     Anisotropy = shader::kViewAnisotropy,
+    Iridescence = shader::kViewIridescence,
 };
 
 // render.quality: a bundle of defaults (docs/shading.md, Quality presets); keys given beside it win.

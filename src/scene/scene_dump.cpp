@@ -56,6 +56,11 @@ json materialFields(const MaterialOverride& m) {
     if (m.sheenColorFactor) j["sheenColor"] = vec(*m.sheenColorFactor);
     if (m.sheenRoughnessFactor) j["sheenRoughness"] = num(*m.sheenRoughnessFactor);
     if (m.anisotropyStrength) j["anisotropy"] = num(*m.anisotropyStrength);
+    if (m.iridescenceFactor) j["iridescence"] = num(*m.iridescenceFactor);
+    if (m.iridescenceIor) j["iridescenceIor"] = num(*m.iridescenceIor);
+    if (m.iridescenceThickness)
+        j["iridescenceThickness"] =
+            json::array({num(m.iridescenceThickness->x), num(m.iridescenceThickness->y)});
     for (const auto& [key, slot] : MaterialOverride::textureOverrides(m))
         if (*slot) j[key] = slot->value().string();
     return j;

@@ -68,6 +68,12 @@ void applyFactors(Material& m, const MaterialOverride& o) {
     if (o.sheenColorFactor) m.sheen.colorFactor = *o.sheenColorFactor;
     if (o.sheenRoughnessFactor) m.sheen.roughnessFactor = *o.sheenRoughnessFactor;
     if (o.anisotropyStrength) m.anisotropy.strength = *o.anisotropyStrength;
+    if (o.iridescenceFactor) m.iridescence.factor = *o.iridescenceFactor;
+    if (o.iridescenceIor) m.iridescence.ior = *o.iridescenceIor;
+    if (o.iridescenceThickness) {
+        m.iridescence.thicknessMinimum = o.iridescenceThickness->x;
+        m.iridescence.thicknessMaximum = o.iridescenceThickness->y;
+    }
 }
 
 // The materials an override addresses: one by name or index, or all of them for the name "*".

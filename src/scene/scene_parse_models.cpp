@@ -25,7 +25,8 @@ const std::vector<std::string> kMaterialKeys = {
     "baseColorTexture", "metallicRoughnessTexture", "normalTexture", "occlusionTexture",
     "emissiveTexture", "unlit",          "ior",               "specular",
     "specularColor",  "clearcoat",       "clearcoatRoughness", "sheenColor",
-    "sheenRoughness", "anisotropy"};
+    "sheenRoughness", "anisotropy",      "iridescence",       "iridescenceIor",
+    "iridescenceThickness"};
 
 std::optional<glm::quat> parseRotation(Diagnostics& d, const json& v, const std::string& ptr) {
     if (v.is_array()) {
@@ -96,6 +97,11 @@ void parseMaterialFields(ParseContext& ctx, ObjectReader& r, MaterialOverride& m
     r.vec3("sheenColor", m.sheenColorFactor, kUnit);
     r.number("sheenRoughness", m.sheenRoughnessFactor, kUnit);
     r.number("anisotropy", m.anisotropyStrength, kUnit);
+    r.number("iridescence", m.iridescenceFactor, kUnit);
+    r.number("iridescenceIor", m.iridescenceIor, kIor);
+    if (const json* v = r.get("iridescenceThickness"))  // [minimum, maximum] nm; either may be larger
+        if (auto t = readNumbers(d, *v, r.at("iridescenceThickness"), 2, 2, kNonNegative))
+            m.iridescenceThickness = glm::vec2((*t)[0], (*t)[1]);
     if (const json* v = r.get("alphaMode")) {
         // glTF spells these in capitals; accept either spelling.
         json lowered = v->is_string() ? json(lowerCase(v->get<std::string>())) : *v;

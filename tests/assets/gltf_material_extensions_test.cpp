@@ -1,5 +1,6 @@
-// KHR_materials_unlit, _ior, _specular, _clearcoat and _sheen → pbr::Material: values, texture
-// slots, defaults, and schema violations as errors that name the material, extension and property.
+// KHR_materials_unlit, _ior, _specular, _clearcoat, _sheen and _iridescence → pbr::Material:
+// values, texture slots, defaults, and schema violations as errors that name the material,
+// extension and property.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -107,6 +108,60 @@ TEST(GltfMaterialExtensions, ValuesOutsideTheSchemaAreErrors) {
                 HasSubstr("materials[0] \"paint\": KHR_materials_sheen sheenColorTexture: texture 9 out of range (2 textures)"));
     EXPECT_THAT(loadError(layeredTriangle("notex.gltf", "\"KHR_materials_clearcoat\":{\"clearcoatTexture\":{\"texCoord\":1}}")),
                 HasSubstr("KHR_materials_clearcoat clearcoatTexture: a texture reference needs an integer \"index\""));
+}
+
+TEST(GltfMaterialExtensions, IridescenceReadsItsFactorsTexturesAndDefaults) {
+    const Material defaults =
+        loadGltf(layeredTriangle("iri0.gltf", "\"KHR_materials_iridescence\":{}")).materials[0];
+    EXPECT_FLOAT_EQ(defaults.iridescence.factor, 0.0f);  // the schema's defaults
+    EXPECT_FLOAT_EQ(defaults.iridescence.ior, 1.3f);
+    EXPECT_FLOAT_EQ(defaults.iridescence.thicknessMinimum, 100.0f);
+    EXPECT_FLOAT_EQ(defaults.iridescence.thicknessMaximum, 400.0f);
+    EXPECT_FALSE(defaults.iridescence.texture.present() ||
+                 defaults.iridescence.thicknessTexture.present());
+    const Material m =
+        loadGltf(layeredTriangle("iri.gltf",
+                                 "\"KHR_materials_iridescence\":{\"iridescenceFactor\":0.8,"
+                                 "\"iridescenceTexture\":{\"index\":0},"
+                                 "\"iridescenceIor\":1.8,\"iridescenceThicknessMinimum\":500,"
+                                 "\"iridescenceThicknessMaximum\":200,"
+                                 "\"iridescenceThicknessTexture\":{\"index\":1,\"texCoord\":1}}"))
+            .materials[0];
+    EXPECT_FLOAT_EQ(m.iridescence.factor, 0.8f);
+    EXPECT_FLOAT_EQ(m.iridescence.ior, 1.8f);
+    EXPECT_FLOAT_EQ(m.iridescence.thicknessMinimum, 500.0f);  // the minimum may exceed the maximum
+    EXPECT_FLOAT_EQ(m.iridescence.thicknessMaximum, 200.0f);
+    EXPECT_TRUE(m.iridescence.texture.present());
+    EXPECT_TRUE(m.iridescence.thicknessTexture.present());
+    EXPECT_EQ(m.iridescence.thicknessTexture.texCoord, 1);
+}
+
+TEST(GltfMaterialExtensions, IridescenceOutsideTheSchemaIsAnError) {
+    EXPECT_THAT(loadError(layeredTriangle(
+                    "iri-f.gltf", "\"KHR_materials_iridescence\":{\"iridescenceFactor\":1.2}")),
+                HasSubstr("iri-f.gltf: materials[0] \"paint\": KHR_materials_iridescence: "
+                          "iridescenceFactor is 1.2; "
+                          "expected a number in [0, 1]"));
+    EXPECT_THAT(
+        loadError(layeredTriangle("iri-i.gltf",
+                                  "\"KHR_materials_iridescence\":{\"iridescenceIor\":0.9}")),
+        HasSubstr(
+            "KHR_materials_iridescence: iridescenceIor is 0.9; expected a number in [1, inf]"));
+    EXPECT_THAT(
+        loadError(layeredTriangle(
+            "iri-t.gltf", "\"KHR_materials_iridescence\":{\"iridescenceThicknessMaximum\":-5}")),
+        HasSubstr("KHR_materials_iridescence: iridescenceThicknessMaximum is -5; expected a number "
+                  "in [0, inf]"));
+    EXPECT_THAT(
+        loadError(layeredTriangle(
+            "iri-s.gltf",
+            "\"KHR_materials_iridescence\":{\"iridescenceThicknessMinimum\":\"thin\"}")),
+        HasSubstr("KHR_materials_iridescence: iridescenceThicknessMinimum must be a number"));
+    EXPECT_THAT(
+        loadError(layeredTriangle(
+            "iri-x.gltf", "\"KHR_materials_iridescence\":{\"iridescenceTexture\":{\"index\":7}}")),
+        HasSubstr(
+            "KHR_materials_iridescence iridescenceTexture: texture 7 out of range (2 textures)"));
 }
 
 }  // namespace

@@ -53,18 +53,21 @@ TEST(CliInfoModel, ListsMaterialsLayersAndVariants) {
     nlohmann::json doc = triangleGltf();
     doc["materials"] = {{{"name", "paint"}, {"extensions", {{"KHR_materials_clearcoat", {{"clearcoatFactor", 1}}}}}},
                         {{"name", "matte"}},
-                        {{"name", "brushed"}, {"extensions", {{"KHR_materials_anisotropy", {{"anisotropyStrength", 0.5}}}}}}};
+                        {{"name", "brushed"}, {"extensions", {{"KHR_materials_anisotropy", {{"anisotropyStrength", 0.5}}}}}},
+                        {{"name", "oil"}, {"extensions", {{"KHR_materials_iridescence", {{"iridescenceFactor", 1}}}}}}};
     doc["meshes"][0]["primitives"][0]["material"] = 0;
     doc["meshes"][0]["primitives"][0]["extensions"] = {
         {"KHR_materials_variants", {{"mappings", {{{"material", 1}, {"variants", {1}}}}}}}};
     doc["extensions"] = {{"KHR_materials_variants", {{"variants", {{{"name", "Glossy"}}, {{"name", "Matte"}}}}}}};
-    doc["extensionsUsed"] = {"KHR_materials_clearcoat", "KHR_materials_anisotropy", "KHR_materials_variants"};
+    doc["extensionsUsed"] = {"KHR_materials_clearcoat", "KHR_materials_anisotropy", "KHR_materials_iridescence",
+                             "KHR_materials_variants"};
     const auto file = writeText(freshTempDir("info-model") / "car.gltf", doc.dump());
     const RunResult r = runPbrender("info --model " + file.string());
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_TRUE(contains(r.out, "0: 'paint' (clearcoat)")) << r.out;
     EXPECT_TRUE(contains(r.out, "1: 'matte'\n")) << r.out;
     EXPECT_TRUE(contains(r.out, "2: 'brushed' (anisotropy)")) << r.out;
+    EXPECT_TRUE(contains(r.out, "3: 'oil' (iridescence)")) << r.out;
     EXPECT_TRUE(contains(r.out, "variants    Glossy, Matte")) << r.out;
     const RunResult json = runPbrender("info --json --model " + file.string());
     ASSERT_EQ(json.exitCode, 0) << json.err;

@@ -1,12 +1,14 @@
 // The KHR_materials_* layers on the device, against closed forms and the CPU:
 // - white furnaces (uniform environment of radiance 1, split-sum, multiple scattering on): a white
 //   metal reflects exactly 1 there, and a full clearcoat and a white sheen over it must keep it at
-//   1, because each layer reflects its albedo E and hands on 1 − E (docs/shading.md, Material layers);
+//   1, because each layer reflects its albedo E and hands on 1 − E (docs/shading.md, Material
+//   layers);
 // - a black base with specular 0 under a white sheen shows the sheen albedo alone: the device's
 //   table against the test oracle's integration (tests/reference/reference_brdf.h);
 // - an unlit material is its base colour whatever the light;
 // - the coat, sheen, IOR and specular colour lit by a point light, pixel by pixel against the CPU
-//   evaluation of shaders/shared/material_layers.h at the exact sphere hit.
+//   evaluation of shaders/shared/material_layers.h at the exact sphere hit;
+// - an iridescent film (shaders/shared/iridescence.h) lit by a point light and by both IBL modes.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -14,6 +16,7 @@
 #include "reference/reference_brdf.h"
 #include "render/renderer.h"
 #include "render_test_util.h"
+#include "shared/iridescence.h"
 #include "shared/material_layers.h"
 
 namespace {
@@ -188,6 +191,7 @@ TEST(MaterialLayersGpuVsCpu, CoatSheenIorAndSpecularColourMatchTheCpuLayers) {
         s.clearcoatRoughness = 0.3f;
         s.clearcoatNormal = n;
         s.clearcoatAlbedoV = float(coatAlbedo(glm::dot(n, v)));
+        s.clearcoatCompensation = 1.0f;  // darkSphereScene has no multiple scattering
         const LayerReflectance out = layeredReflectance(s, l, v, float(sheenAlbedo(std::max(glm::dot(n, l), 0.0f))));
         const glm::vec3 expected = (out.diffuse + out.specular + out.sheen + out.coat) * attenuation;
         checks.emplace_back(p, expected);
@@ -241,6 +245,88 @@ TEST(MaterialLayersGpuVsCpu, AnisotropicHighlightMatchesTheCpuLayers) {
     });
     ASSERT_GT(checks.size(), 1500u);
     EXPECT_GT(peak, 0.3f);
+    expectPixelsMatchCpu(checks, peak);
+}
+
+// KHR_materials_iridescence in a white furnace, multiple scattering off, over a black dielectric:
+// what is left is the film's specular alone, F_film(n·v)·Ess(n·v), in both IBL modes (Ess = A + B
+// from the test oracle's integration; the importance sampler estimates it with its own samples).
+TEST(MaterialLayersFurnace, IridescentFilmReflectsItsFresnelInBothIblModes) {
+    for (IblMode mode : {IblMode::SplitSum, IblMode::Importance}) {
+        Scene scene = furnaceScene();
+        scene.render.ibl = mode;
+        scene.render.iblSamples = 256;
+        scene.render.multipleScattering = false;
+        MaterialOverride& m = material0(scene);
+        m.baseColorFactor = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
+        m.metallicFactor = 0.0f;
+        m.roughnessFactor = 0.4f;
+        m.iridescenceFactor = 1.0f;
+        m.iridescenceIor = 1.8f;
+        m.iridescenceThickness = glm::vec2(380.0f, 380.0f);
+        const Image image = render(scene);
+        const reference::NoVTable ess([](double NoV) {
+            const reference::SpecularAlbedo ab = reference::specularAlbedo(NoV, 0.4, 128);
+            return ab.a + ab.b;
+        });
+        std::vector<std::pair<glm::vec4, glm::vec3>> checks;
+        float peak = 0.0f;
+        overSphere(scene, image, 0.25f, [&](glm::vec4 p, glm::vec3 n, glm::vec3 v) {
+            const float NoV = glm::dot(n, v);
+            const glm::vec3 film =
+                shader::iridescentFresnel(1.8f, NoV, 380.0f, glm::vec3(0.04f), glm::vec3(1.0f));
+            const glm::vec3 expected = film * float(ess(NoV));
+            checks.emplace_back(p, expected);
+            peak = std::max({peak, expected.r, expected.g, expected.b});
+            return 0.0f;
+        });
+        ASSERT_GT(checks.size(), 1500u);
+        EXPECT_GT(peak, 0.05f);
+        SCOPED_TRACE(mode == IblMode::SplitSum ? "split-sum" : "importance");
+        expectPixelsMatchCpu(checks, peak);
+    }
+}
+
+// The film lit by a point light over a dark dielectric, against the CPU layers at the exact hit.
+TEST(MaterialLayersGpuVsCpu, IridescentFilmMatchesTheCpuLayers) {
+    Scene scene = darkSphereScene(81);
+    LightDesc light = pointLight({2.0f, 3.0f, 4.0f}, 2.0f, 5.0f);
+    scene.lights.push_back(light);
+    MaterialOverride& m = material0(scene);
+    const glm::vec3 base(0.05f, 0.08f, 0.1f);
+    m.baseColorFactor = glm::vec4(base, 1.0f);
+    m.metallicFactor = 0.0f;
+    m.roughnessFactor = 0.35f;
+    m.iridescenceFactor = 0.9f;
+    m.iridescenceIor = 1.8f;
+    m.iridescenceThickness = glm::vec2(100.0f, 450.0f);  // the maximum without a thickness texture
+    const Image image = render(scene);
+    float peak = 0.0f;
+    std::vector<std::pair<glm::vec4, glm::vec3>> checks;
+    overSphere(scene, image, 0.25f, [&](glm::vec4 p, glm::vec3 n, glm::vec3 v) {
+        using namespace pbr::shader;
+        const glm::vec3 toLight = light.position - n;
+        const float r = glm::length(toLight);
+        LayeredSurface s{};
+        s.baseColor = base;
+        s.roughness = 0.35f;
+        s.specularWeight = 1.0f;
+        s.f0 = layeredF0(base, 0.0f, dielectricF0(1.5f, glm::vec3(1.0f)), 1.0f);
+        s.f90 = layeredF90(0.0f, 1.0f);
+        s.specularCompensation = glm::vec3(1.0f);
+        s.n = n;
+        s.clearcoatNormal = n;
+        s.iridescence = 0.9f;
+        s.iridescenceFresnel = iridescentFresnel(1.8f, glm::dot(n, v), 450.0f, s.f0, s.f90);
+        const LayerReflectance out = layeredReflectance(s, toLight / r, v, 0.0f);
+        const glm::vec3 expected =
+            (out.diffuse + out.specular) * (light.r0 / r) * (light.r0 / r) * light.intensity;
+        checks.emplace_back(p, expected);
+        peak = std::max({peak, expected.r, expected.g, expected.b});
+        return 0.0f;
+    });
+    ASSERT_GT(checks.size(), 1500u);
+    EXPECT_GT(peak, 0.1f);
     expectPixelsMatchCpu(checks, peak);
 }
 

@@ -39,6 +39,20 @@ TEST(SceneMaterials, ByNameAndByIndex) {
     EXPECT_EQ(grid.materials[3].emissiveStrength, 2.0f);
 }
 
+TEST(SceneMaterials, IridescenceOverridesSetTheFilm) {
+    test::TempDir dir;
+    Model sphere = makeBuiltinModel("sphere");
+    const auto overrides = overridesOf(R"([{"index": 0, "iridescence": 0.7, "iridescenceIor": 1.6,
+                                           "iridescenceThickness": [650, 250]}])",
+                                       dir.path / "s.json");
+    applyMaterialOverrides(sphere, overrides, dir.path / "s.json");
+    const Material::Iridescence& film = sphere.materials[0].iridescence;
+    EXPECT_EQ(film.factor, 0.7f);
+    EXPECT_EQ(film.ior, 1.6f);
+    EXPECT_EQ(film.thicknessMinimum, 650.0f);  // [minimum, maximum], in the order given
+    EXPECT_EQ(film.thicknessMaximum, 250.0f);
+}
+
 TEST(SceneMaterials, UnknownNameNamesThePointerAndListsMaterials) {
     test::TempDir dir;
     Model sphere = makeBuiltinModel("sphere");

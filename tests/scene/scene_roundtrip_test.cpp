@@ -35,7 +35,8 @@ json richScene(const fs::path& dir) {
                                       "normalTexture": "tex/normal.png"}}},
             {"builtin": "sphere", "visible": false,
              "transform": {"matrix": [1,0,0,0, 0,1,0,0, 0,0,1,0, 4,5,6,1]},
-             "materials": [{"index": 0, "roughness": 0.9}, {"name": "x", "metallic": 0}]},
+             "materials": [{"index": 0, "roughness": 0.9}, {"name": "x", "metallic": 0, "iridescence": 1,
+                                                              "iridescenceIor": 1.8, "iridescenceThickness": [200, 600]}]},
             {"builtin": "sphere-grid", "transform": {"rotation": {"quat": [0, 0.7071068, 0, 0.7071068]},
                                                      "scale": [1, -1, 1]}}
         ],
@@ -75,6 +76,10 @@ TEST(SceneRoundTrip, RichSceneSurvivesDumpAndParse) {
     EXPECT_EQ(first.models[0].transform.scale, glm::vec3(2.0f));
     EXPECT_EQ(first.models[1].materials[0].index, 0);
     EXPECT_EQ(first.models[1].materials[1].name, "x");
+    const MaterialOverride& film = second.models[1].materials[1];  // after the dump and back
+    EXPECT_EQ(film.iridescenceFactor, 1.0f);
+    EXPECT_EQ(film.iridescenceIor, 1.8f);
+    EXPECT_EQ(film.iridescenceThickness, glm::vec2(200.0f, 600.0f));
     EXPECT_EQ(first.models[2].transform.scale, glm::vec3(1, -1, 1));
     ASSERT_EQ(first.environment.faces.size(), 6u);
     EXPECT_EQ(first.environment.faces[1], dir.path / "cube" / "negx.jpg");

@@ -2,6 +2,8 @@
 // extensions' own rules: IOR 1.5 is the core's F0 0.04; a clearcoat factor 0 or a sheen colour 0
 // leaves the core material bit for bit; the layering never reflects more than it receives in a
 // white furnace, with each layer's albedo integrated here, independently of the device's table.
+#include "shared/material_layers.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -11,7 +13,7 @@
 
 #include "reference/reference_brdf.h"
 #include "shading/shading_test_util.h"
-#include "shared/material_layers.h"
+#include "shared/iridescence.h"
 
 namespace pbr::shader {
 namespace {
@@ -33,6 +35,7 @@ LayeredSurface coreSurface(vec3 baseColor, float metallic, float roughness) {
     s.n = kN;
     s.sheenColor = vec3(0.0f);
     s.clearcoatNormal = kN;
+    s.clearcoatCompensation = 1.0f;
     return s;
 }
 
@@ -105,6 +108,11 @@ TEST(MaterialLayers, ClearcoatSheenAndAnisotropyZeroLeaveTheCoreExactly) {
     isotropic.anisotropicT = vec3(1.0f, 0.0f, 0.0f);
     isotropic.anisotropicB = vec3(0.0f, 1.0f, 0.0f);
     EXPECT_TRUE(sameBits(layeredReflectance(isotropic, l, v, 0.0f), expected));
+    // KHR_materials_iridescence factor 0, whatever the film's Fresnel.
+    LayeredSurface filmless = core;
+    filmless.iridescence = 0.0f;
+    filmless.iridescenceFresnel = vec3(0.9f, 0.1f, 0.5f);
+    EXPECT_TRUE(sameBits(layeredReflectance(filmless, l, v, 0.0f), expected));
 }
 
 TEST(MaterialLayers, SpecularWeightZeroIsLambert) {
