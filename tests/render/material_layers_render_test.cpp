@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 
 #include "reference/reference_brdf.h"
 #include "render/renderer.h"
@@ -203,12 +204,55 @@ TEST(MaterialLayersGpuVsCpu, CoatSheenIorAndSpecularColourMatchTheCpuLayers) {
     expectPixelsMatchCpu(checks, peak);
 }
 
+// The core material at a sphere point n as CPU layers (IOR 1.5, specular 1, no coat or sheen, no
+// multiple scattering); a test adds its layer.
+shader::LayeredSurface coreLayersAt(glm::vec3 base, float metallic, float roughness, glm::vec3 n) {
+    using namespace pbr::shader;
+    LayeredSurface s{};
+    s.baseColor = base;
+    s.metallic = metallic;
+    s.roughness = roughness;
+    s.specularWeight = 1.0f;
+    s.f0 = layeredF0(base, metallic, dielectricF0(1.5f, glm::vec3(1.0f)), 1.0f);
+    s.f90 = layeredF90(metallic, 1.0f);
+    s.specularCompensation = glm::vec3(1.0f);
+    s.n = n;
+    s.clearcoatNormal = n;
+    s.clearcoatCompensation = 1.0f;
+    return s;
+}
+
+// The sphere of `scene` lit by `light`, pixel by pixel against the CPU layers `layersAt(n, v)`
+// gives (their diffuse + specular); `layersAt` returns nullopt for a pixel to skip.
+template <class LayersAt>
+void expectPointLitSphereMatchesCpu(const Scene& scene, const LightDesc& light, LayersAt layersAt,
+                                    float minPeak) {
+    const Image image = render(scene);
+    float peak = 0.0f;
+    std::vector<std::pair<glm::vec4, glm::vec3>> checks;
+    overSphere(scene, image, 0.25f, [&](glm::vec4 p, glm::vec3 n, glm::vec3 v) {
+        const std::optional<shader::LayeredSurface> s = layersAt(n, v);
+        if (!s) return 0.0f;
+        const glm::vec3 toLight = light.position - n;  // the unit sphere at the origin
+        const float r = glm::length(toLight);
+        const shader::LayerReflectance out = shader::layeredReflectance(*s, toLight / r, v, 0.0f);
+        const glm::vec3 expected =
+            (out.diffuse + out.specular) * (light.r0 / r) * (light.r0 / r) * light.intensity;
+        checks.emplace_back(p, expected);
+        peak = std::max({peak, expected.r, expected.g, expected.b});
+        return 0.0f;
+    });
+    ASSERT_GT(checks.size(), 1500u);
+    EXPECT_GT(peak, minPeak);
+    expectPixelsMatchCpu(checks, peak);
+}
+
 // KHR_materials_anisotropy on the builtin sphere, whose tangents run along its azimuth
 // (t = (cos φ, 0, −sin φ) at normal (sin θ sin φ, cos θ, sin θ cos φ)): a point light's highlight
 // against the CPU layers with the same direction. Near the poles the azimuth degenerates; skipped.
 TEST(MaterialLayersGpuVsCpu, AnisotropicHighlightMatchesTheCpuLayers) {
     Scene scene = darkSphereScene(81);
-    LightDesc light = pointLight({2.0f, 3.0f, 4.0f}, 2.0f, 5.0f);
+    const LightDesc light = pointLight({2.0f, 3.0f, 4.0f}, 2.0f, 5.0f);
     scene.lights.push_back(light);
     MaterialOverride& m = material0(scene);
     const glm::vec3 base(0.95f, 0.64f, 0.54f);
@@ -216,36 +260,17 @@ TEST(MaterialLayersGpuVsCpu, AnisotropicHighlightMatchesTheCpuLayers) {
     m.metallicFactor = 1.0f;
     m.roughnessFactor = 0.3f;
     m.anisotropyStrength = 0.8f;
-    const Image image = render(scene);
-    float peak = 0.0f;
-    std::vector<std::pair<glm::vec4, glm::vec3>> checks;
-    overSphere(scene, image, 0.25f, [&](glm::vec4 p, glm::vec3 n, glm::vec3 v) {
-        using namespace pbr::shader;
-        if (std::abs(n.y) > 0.9f) return 0.0f;
-        const glm::vec3 toLight = light.position - n;
-        const float r = glm::length(toLight);
-        LayeredSurface s{};
-        s.baseColor = base;
-        s.metallic = 1.0f;
-        s.roughness = 0.3f;
-        s.specularWeight = 1.0f;
-        s.f0 = layeredF0(base, 1.0f, dielectricF0(1.5f, glm::vec3(1.0f)), 1.0f);
-        s.f90 = layeredF90(1.0f, 1.0f);
-        s.specularCompensation = glm::vec3(1.0f);
-        s.n = n;
-        s.clearcoatNormal = n;
-        s.anisotropy = 0.8f;
-        s.anisotropicT = glm::normalize(glm::vec3(n.z, 0.0f, -n.x));
-        s.anisotropicB = glm::cross(n, s.anisotropicT);
-        const LayerReflectance out = layeredReflectance(s, toLight / r, v, 0.0f);
-        const glm::vec3 expected = (out.diffuse + out.specular) * (light.r0 / r) * (light.r0 / r) * light.intensity;
-        checks.emplace_back(p, expected);
-        peak = std::max({peak, expected.r, expected.g, expected.b});
-        return 0.0f;
-    });
-    ASSERT_GT(checks.size(), 1500u);
-    EXPECT_GT(peak, 0.3f);
-    expectPixelsMatchCpu(checks, peak);
+    expectPointLitSphereMatchesCpu(
+        scene, light,
+        [&](glm::vec3 n, glm::vec3) -> std::optional<shader::LayeredSurface> {
+            if (std::abs(n.y) > 0.9f) return std::nullopt;
+            shader::LayeredSurface s = coreLayersAt(base, 1.0f, 0.3f, n);
+            s.anisotropy = 0.8f;
+            s.anisotropicT = glm::normalize(glm::vec3(n.z, 0.0f, -n.x));
+            s.anisotropicB = glm::cross(n, s.anisotropicT);
+            return s;
+        },
+        0.3f);
 }
 
 // KHR_materials_iridescence in a white furnace, multiple scattering off, over a black dielectric:
@@ -290,7 +315,7 @@ TEST(MaterialLayersFurnace, IridescentFilmReflectsItsFresnelInBothIblModes) {
 // The film lit by a point light over a dark dielectric, against the CPU layers at the exact hit.
 TEST(MaterialLayersGpuVsCpu, IridescentFilmMatchesTheCpuLayers) {
     Scene scene = darkSphereScene(81);
-    LightDesc light = pointLight({2.0f, 3.0f, 4.0f}, 2.0f, 5.0f);
+    const LightDesc light = pointLight({2.0f, 3.0f, 4.0f}, 2.0f, 5.0f);
     scene.lights.push_back(light);
     MaterialOverride& m = material0(scene);
     const glm::vec3 base(0.05f, 0.08f, 0.1f);
@@ -300,34 +325,16 @@ TEST(MaterialLayersGpuVsCpu, IridescentFilmMatchesTheCpuLayers) {
     m.iridescenceFactor = 0.9f;
     m.iridescenceIor = 1.8f;
     m.iridescenceThickness = glm::vec2(100.0f, 450.0f);  // the maximum without a thickness texture
-    const Image image = render(scene);
-    float peak = 0.0f;
-    std::vector<std::pair<glm::vec4, glm::vec3>> checks;
-    overSphere(scene, image, 0.25f, [&](glm::vec4 p, glm::vec3 n, glm::vec3 v) {
-        using namespace pbr::shader;
-        const glm::vec3 toLight = light.position - n;
-        const float r = glm::length(toLight);
-        LayeredSurface s{};
-        s.baseColor = base;
-        s.roughness = 0.35f;
-        s.specularWeight = 1.0f;
-        s.f0 = layeredF0(base, 0.0f, dielectricF0(1.5f, glm::vec3(1.0f)), 1.0f);
-        s.f90 = layeredF90(0.0f, 1.0f);
-        s.specularCompensation = glm::vec3(1.0f);
-        s.n = n;
-        s.clearcoatNormal = n;
-        s.iridescence = 0.9f;
-        s.iridescenceFresnel = iridescentFresnel(1.8f, glm::dot(n, v), 450.0f, s.f0, s.f90);
-        const LayerReflectance out = layeredReflectance(s, toLight / r, v, 0.0f);
-        const glm::vec3 expected =
-            (out.diffuse + out.specular) * (light.r0 / r) * (light.r0 / r) * light.intensity;
-        checks.emplace_back(p, expected);
-        peak = std::max({peak, expected.r, expected.g, expected.b});
-        return 0.0f;
-    });
-    ASSERT_GT(checks.size(), 1500u);
-    EXPECT_GT(peak, 0.1f);
-    expectPixelsMatchCpu(checks, peak);
+    expectPointLitSphereMatchesCpu(
+        scene, light,
+        [&](glm::vec3 n, glm::vec3 v) -> std::optional<shader::LayeredSurface> {
+            shader::LayeredSurface s = coreLayersAt(base, 0.0f, 0.35f, n);
+            s.iridescence = 0.9f;
+            s.iridescenceFresnel =
+                shader::iridescentFresnel(1.8f, glm::dot(n, v), 450.0f, s.f0, s.f90);
+            return s;
+        },
+        0.1f);
 }
 
 }  // namespace

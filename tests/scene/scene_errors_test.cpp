@@ -155,8 +155,8 @@ const std::vector<BadScene> kBadScenes = {
     {"iridescence_thickness_negative",
      material(R"("iridescenceThickness": [100, -1])"),
      {},
-     ":/models/0/materials/Red/iridescenceThickness",
-     ""},
+     ":/models/0/materials/Red/iridescenceThickness/1",
+     "must be >= 0"},
     // Material overrides.
     {"roughness_high",
      material(R"("roughness": 1.5)"),

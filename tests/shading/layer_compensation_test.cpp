@@ -18,7 +18,7 @@ namespace {
 
 using test::polarDirection;
 
-const vec3 kUp(0.0f, 0.0f, 1.0f);
+const vec3 kCompensationNormal(0.0f, 0.0f, 1.0f);
 
 // A white metal, or a black base that reflects nothing (specular weight 0), under no layer.
 LayeredSurface compensationTestSurface(float baseColor, float metallic, float roughness,
@@ -31,8 +31,8 @@ LayeredSurface compensationTestSurface(float baseColor, float metallic, float ro
     s.f0 = layeredF0(s.baseColor, metallic, dielectricF0(1.5f, vec3(1.0f)), specularWeight);
     s.f90 = layeredF90(metallic, specularWeight);
     s.specularCompensation = vec3(1.0f);
-    s.n = kUp;
-    s.clearcoatNormal = kUp;
+    s.n = kCompensationNormal;
+    s.clearcoatNormal = kCompensationNormal;
     s.clearcoatCompensation = 1.0f;
     return s;
 }
@@ -54,7 +54,7 @@ double integrateUpperHemisphere(F g) {
 }
 
 // What a surface sends toward v in a white furnace (channel c of every lobe).
-double furnace(const LayeredSurface& s, vec3 v, int c = 0) {
+double whiteFurnaceOut(const LayeredSurface& s, vec3 v, int c = 0) {
     return integrateUpperHemisphere([&](vec3 l) {
         const LayerReflectance r = layeredReflectance(s, l, v, 0.0f);
         return double(r.diffuse[c] + r.specular[c] + r.sheen[c] + r.coat[c]);
@@ -64,7 +64,8 @@ double furnace(const LayeredSurface& s, vec3 v, int c = 0) {
 // Ess: the single-scattering GGX lobe with F = 1 (a white metal's), which the compensation divides
 // by.
 double lobeEss(float NoV, float roughness) {
-    return furnace(compensationTestSurface(1.0f, 1.0f, roughness, 1.0f), polarDirection(NoV, 0.0f));
+    return whiteFurnaceOut(compensationTestSurface(1.0f, 1.0f, roughness, 1.0f),
+                           polarDirection(NoV, 0.0f));
 }
 
 // E_coat: the coat's own single-scattering albedo (F0 0.04) over a base that reflects nothing.
@@ -72,7 +73,7 @@ double coatAlbedoOverBlack(float NoV, float roughness) {
     LayeredSurface s = compensationTestSurface(0.0f, 0.0f, 0.5f, 0.0f);
     s.clearcoat = 1.0f;
     s.clearcoatRoughness = roughness;
-    return furnace(s, polarDirection(NoV, 0.0f));
+    return whiteFurnaceOut(s, polarDirection(NoV, 0.0f));
 }
 
 TEST(LayerCompensation, FullCoatOverBlackReflectsItsCompensatedAlbedo) {
@@ -88,7 +89,7 @@ TEST(LayerCompensation, FullCoatOverBlackReflectsItsCompensatedAlbedo) {
             s.clearcoatRoughness = roughness;
             s.clearcoatAlbedoV = float(single);
             s.clearcoatCompensation = energyCompensation(vec3(kClearcoatF0), float(ess)).x;
-            const double got = furnace(s, polarDirection(cosV, 0.0f));
+            const double got = whiteFurnaceOut(s, polarDirection(cosV, 0.0f));
             EXPECT_NEAR(got, expected, 1e-5 + 1e-4 * expected)
                 << "roughness " << roughness << " n·v " << cosV;
             EXPECT_GT(got, single + 0.2 * (expected - single)) << "the compensation is applied";
@@ -111,7 +112,7 @@ TEST(LayerCompensation, CoatOverWhiteMetalNeverReflectsMoreThanOne) {
             s.clearcoatAlbedoV = float(coatAlbedoOverBlack(cosV, coatRoughness));
             s.clearcoatCompensation =
                 energyCompensation(vec3(kClearcoatF0), float(lobeEss(cosV, coatRoughness))).x;
-            const double out = furnace(s, v);
+            const double out = whiteFurnaceOut(s, v);
             worst = std::max(worst, out);
             EXPECT_NEAR(out, 1.0, 3e-4) << "coat roughness " << coatRoughness << " n·v " << cosV;
         }
@@ -136,7 +137,7 @@ TEST(LayerCompensation, IridescentWhiteFurnaceNeverReflectsMoreThanOne) {
                         s.specularCompensation = energyCompensation(
                             mix(s.f0, s.iridescenceFresnel, factor), float(lobeEss(cosV, 0.4f)));
                         for (int c = 0; c < 3; ++c) {
-                            const double out = furnace(s, v, c);
+                            const double out = whiteFurnaceOut(s, v, c);
                             worst = std::max(worst, out);
                             EXPECT_LE(out, 1.0 + 1e-3)
                                 << "metallic " << metallic << " film IOR " << filmIor
