@@ -274,37 +274,48 @@ TEST(MaterialLayersGpuVsCpu, AnisotropicHighlightMatchesTheCpuLayers) {
 }
 
 // KHR_materials_iridescence in a white furnace, multiple scattering off, over a black dielectric:
-// what is left is the film's specular alone, F_film(n·v)·Ess(n·v), in both IBL modes (Ess = A + B
-// from the test oracle's integration; the importance sampler estimates it with its own samples).
+// what is left is the film's specular alone, F_film(n·v)·Ess(n·v), in both IBL modes. Split-sum:
+// Ess = A + B from the test oracle's integration. Importance sampling estimates Ess with its own
+// samples (3% above A + B at roughness 0.4, 256 samples), so there Ess is the same render of a
+// white metal (F = 1): the film must multiply that pixel by F_film.
 TEST(MaterialLayersFurnace, IridescentFilmReflectsItsFresnelInBothIblModes) {
+    const reference::NoVTable ess([](double NoV) {
+        const reference::SpecularAlbedo ab = reference::specularAlbedo(NoV, 0.4, 128);
+        return ab.a + ab.b;
+    });
     for (IblMode mode : {IblMode::SplitSum, IblMode::Importance}) {
         Scene scene = furnaceScene();
         scene.render.ibl = mode;
         scene.render.iblSamples = 256;
         scene.render.multipleScattering = false;
         MaterialOverride& m = material0(scene);
+        m.baseColorFactor = glm::vec4(1.0f);
+        m.metallicFactor = 1.0f;
+        m.roughnessFactor = 0.4f;
+        std::vector<float> whiteMetal;  // Ess per covered pixel, in overSphere's order
+        overSphere(scene, render(scene), 0.25f, [&](glm::vec4 p, glm::vec3, glm::vec3) {
+            whiteMetal.push_back(p.r);
+            return 0.0f;
+        });
         m.baseColorFactor = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
         m.metallicFactor = 0.0f;
-        m.roughnessFactor = 0.4f;
         m.iridescenceFactor = 1.0f;
         m.iridescenceIor = 1.8f;
         m.iridescenceThickness = glm::vec2(380.0f, 380.0f);
         const Image image = render(scene);
-        const reference::NoVTable ess([](double NoV) {
-            const reference::SpecularAlbedo ab = reference::specularAlbedo(NoV, 0.4, 128);
-            return ab.a + ab.b;
-        });
         std::vector<std::pair<glm::vec4, glm::vec3>> checks;
         float peak = 0.0f;
         overSphere(scene, image, 0.25f, [&](glm::vec4 p, glm::vec3 n, glm::vec3 v) {
             const float NoV = glm::dot(n, v);
             const glm::vec3 film =
                 shader::iridescentFresnel(1.8f, NoV, 380.0f, glm::vec3(0.04f), glm::vec3(1.0f));
-            const glm::vec3 expected = film * float(ess(NoV));
+            const float lobe = mode == IblMode::SplitSum ? float(ess(NoV)) : whiteMetal[checks.size()];
+            const glm::vec3 expected = film * lobe;
             checks.emplace_back(p, expected);
             peak = std::max({peak, expected.r, expected.g, expected.b});
             return 0.0f;
         });
+        ASSERT_EQ(checks.size(), whiteMetal.size());
         ASSERT_GT(checks.size(), 1500u);
         EXPECT_GT(peak, 0.05f);
         SCOPED_TRACE(mode == IblMode::SplitSum ? "split-sum" : "importance");
