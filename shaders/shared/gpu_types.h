@@ -20,7 +20,7 @@ PBR_CONST int kBindingBackdrop = 7;      // the opaque scene behind transmissive
 PBR_CONST int kBindingAmbientOcclusion = 8;  // storage buffer of baked per-vertex AO (pbr.vert)
 PBR_CONST int kBindingMaterialUniforms = 0;
 PBR_CONST int kBindingMaterialTextures = 1;  // array of kTextureSlotCount
-PBR_CONST int kTextureSlotCount = 15;
+PBR_CONST int kTextureSlotCount = 17;
 // IBL pre-computation (compute): source cube and target storage image.
 PBR_CONST int kBindingPrefilterSource = 0;
 PBR_CONST int kBindingPrefilterTarget = 1;
@@ -90,6 +90,8 @@ PBR_CONST int kTexSpecularColor = 11;      // .rgb (sRGB) × specular colour
 PBR_CONST int kTexAnisotropy = 12;         // .rg direction (tangent space, [-1, 1]), .b × strength
 PBR_CONST int kTexTransmission = 13;       // .r × transmission factor
 PBR_CONST int kTexThickness = 14;          // .g × thickness factor
+PBR_CONST int kTexIridescence = 15;        // .r × iridescence factor
+PBR_CONST int kTexIridescenceThickness = 16;  // .g: mix(thickness minimum, maximum, g)
 
 struct MaterialUniforms {
     vec4 baseColorFactor;
@@ -106,7 +108,8 @@ struct MaterialUniforms {
     vec4 anisotropy;      // KHR_materials_anisotropy: x strength, y cos(rotation), z sin(rotation)
     vec4 transmission;    // x transmission factor, y thickness factor, z 1 / attenuation distance (0: none)
     vec4 attenuation;     // rgb attenuation colour (KHR_materials_volume)
-    ivec4 texCoordE;      // UV set of transmission, thickness; zw unused
+    vec4 iridescence;     // KHR_materials_iridescence: x factor, y film IOR, z/w thickness min/max (nm)
+    ivec4 texCoordE;      // UV set of transmission, thickness, iridescence, iridescence thickness
     vec4 uvTransform[2 * kTextureSlotCount]; // per slot two rows of the 3x3 KHR_texture_transform matrix
 };
 

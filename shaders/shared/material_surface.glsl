@@ -45,6 +45,8 @@ struct Surface {
     float thickness;       // KHR_materials_volume, world units (0: thin-walled)
     vec3 attenuationColor;
     float inverseAttenuationDistance;  // 0: no absorption
+    float iridescence;     // KHR_materials_iridescence factor × texture .r
+    float iridescenceThickness;  // nm
 };
 
 // A tangent-space normal-map texel of `slot` in the frame (t, b, n), its xy scaled by `scale`.
@@ -72,6 +74,13 @@ void readLayers(inout Surface s) {
     s.sheenRoughness = material.sheen.w;
     if (hasTexture(kTexSheenRoughness)) s.sheenRoughness *= sampleSlot(kTexSheenRoughness, material.texCoordD.x).a;
     s.sheenRoughness = clamp(s.sheenRoughness, 0.0, 1.0);
+    s.iridescence = material.iridescence.x;
+    if (material.iridescence.x > 0.0 && hasTexture(kTexIridescence))
+        s.iridescence *= sampleSlot(kTexIridescence, material.texCoordE.z).r;
+    float thicknessMix = 1.0;  // the maximum without a texture
+    if (material.iridescence.x > 0.0 && hasTexture(kTexIridescenceThickness))
+        thicknessMix = sampleSlot(kTexIridescenceThickness, material.texCoordE.w).g;
+    s.iridescenceThickness = mix(material.iridescence.z, material.iridescence.w, thicknessMix);
 }
 
 // KHR_materials_transmission and KHR_materials_volume. The thickness is given in the model's

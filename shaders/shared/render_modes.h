@@ -34,6 +34,7 @@ PBR_CONST int kViewSheen = 23;               // KHR_materials_sheen: the sheen's
 PBR_CONST int kViewAnisotropy = 24;          // KHR_materials_anisotropy: the direction (world), t·0.5 + 0.5
 PBR_CONST int kViewTransmission = 25;        // KHR_materials_transmission: the light through the surface
 PBR_CONST int kViewAmbientOcclusion = 26;    // the baked per-vertex ambient occlusion (1 where none)
+PBR_CONST int kViewIridescence = 27;         // KHR_materials_iridescence: the film's Fresnel at n·v
 
 // Shading features (FrameUniforms.features.x bits): each term beyond the thesis's pipeline can be
 // switched off, so the thesis stays reproducible exactly (docs/shading.md).

@@ -114,6 +114,18 @@ void readVolume(const ExtensionReader& r, TextureSlotBuilder& slots, Material& o
     out.volume.attenuationColor = r.color("attenuationColor", glm::vec3(1.0f), 1.0f);
 }
 
+void readIridescence(const ExtensionReader& r, TextureSlotBuilder& slots, Material& out) {
+    out.iridescence.factor = r.number("iridescenceFactor", 0.0f, 0.0f, 1.0f);
+    out.iridescence.texture = r.texture(slots, "iridescenceTexture");
+    out.iridescence.ior = r.number("iridescenceIor", 1.3f, 1.0f, kNoLimit);
+    // Thicknesses in nm; the minimum may exceed the maximum (the texture then runs backwards).
+    out.iridescence.thicknessMinimum =
+        r.number("iridescenceThicknessMinimum", 100.0f, 0.0f, kNoLimit);
+    out.iridescence.thicknessMaximum =
+        r.number("iridescenceThicknessMaximum", 400.0f, 0.0f, kNoLimit);
+    out.iridescence.thicknessTexture = r.texture(slots, "iridescenceThicknessTexture");
+}
+
 }  // namespace
 
 void readMaterialExtensions(const Context& ctx, const tinygltf::Material& m, const std::string& where,
@@ -131,6 +143,7 @@ void readMaterialExtensions(const Context& ctx, const tinygltf::Material& m, con
         else if (name == "KHR_materials_anisotropy") readAnisotropy(r, slots, out);
         else if (name == "KHR_materials_transmission") readTransmission(r, slots, out);
         else if (name == "KHR_materials_volume") readVolume(r, slots, out);
+        else if (name == "KHR_materials_iridescence") readIridescence(r, slots, out);
     }
 }
 

@@ -117,6 +117,13 @@ struct Material {
         glm::vec3 attenuationColor{1.0f};  // what remains of white light after attenuationDistance
     } volume;
     bool transmissive() const { return transmission.factor > 0.0f; }
+    struct Iridescence {  // KHR_materials_iridescence: a thin dielectric film over the base
+        float factor = 0.0f;
+        float ior = 1.3f;                       // the film's IOR
+        float thicknessMinimum = 100.0f;        // nm, at thickness texture .g = 0
+        float thicknessMaximum = 400.0f;        // nm, at .g = 1 (and without the texture)
+        TextureSlot texture, thicknessTexture;  // factor .r, thickness .g
+    } iridescence;
 };
 
 // JOINTS_n/WEIGHTS_n of a skinned primitive: `sets` groups of four influences per vertex

@@ -14,6 +14,7 @@ nlohmann::json materialLayers(const Material& m) {
     if (m.anisotropy.strength > 0.0f || m.anisotropy.texture.present()) layers.push_back("anisotropy");
     if (m.transmissive()) layers.push_back("transmission");
     if (m.volume.thicknessFactor > 0.0f || std::isfinite(m.volume.attenuationDistance)) layers.push_back("volume");
+    if (m.iridescence.factor > 0.0f) layers.push_back("iridescence");
     if (m.specular.factor != 1.0f || m.specular.colorFactor != glm::vec3(1.0f) || m.specular.texture.present() ||
         m.specular.colorTexture.present())
         layers.push_back("specular");

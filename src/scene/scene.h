@@ -43,7 +43,9 @@ struct MaterialOverride {
     // KHR_materials_* layers (docs/scene-format.md, Material overrides).
     std::optional<bool> unlit;
     std::optional<float> ior, specularFactor, clearcoatFactor, clearcoatRoughnessFactor, sheenRoughnessFactor,
-        anisotropyStrength, transmissionFactor, thicknessFactor, attenuationDistance;
+        anisotropyStrength, transmissionFactor, thicknessFactor, attenuationDistance, iridescenceFactor,
+        iridescenceIor;
+    std::optional<glm::vec2> iridescenceThickness;  // [minimum, maximum] nm
     std::optional<glm::vec3> specularColorFactor, sheenColorFactor, attenuationColor;
     // Texture replacements: resolved absolute paths of image files.
     std::optional<std::filesystem::path> baseColorTexture, metallicRoughnessTexture,
@@ -164,6 +166,7 @@ enum class DebugView {
     Anisotropy = shader::kViewAnisotropy,
     Transmission = shader::kViewTransmission,
     AmbientOcclusion = shader::kViewAmbientOcclusion,
+    Iridescence = shader::kViewIridescence,
 };
 
 // render.quality: a bundle of defaults (docs/shading.md, Quality presets); keys given beside it win.

@@ -60,6 +60,11 @@ json materialFields(const MaterialOverride& m) {
     if (m.thicknessFactor) j["thickness"] = num(*m.thicknessFactor);
     if (m.attenuationColor) j["attenuationColor"] = vec(*m.attenuationColor);
     if (m.attenuationDistance) j["attenuationDistance"] = num(*m.attenuationDistance);
+    if (m.iridescenceFactor) j["iridescence"] = num(*m.iridescenceFactor);
+    if (m.iridescenceIor) j["iridescenceIor"] = num(*m.iridescenceIor);
+    if (m.iridescenceThickness)
+        j["iridescenceThickness"] =
+            json::array({num(m.iridescenceThickness->x), num(m.iridescenceThickness->y)});
     for (const auto& [key, slot] : MaterialOverride::textureOverrides(m))
         if (*slot) j[key] = slot->value().string();
     return j;

@@ -57,7 +57,8 @@ const EnumTable<DebugView>& debugViewNames() {
         {DebugView::Sheen, "sheen"},
         {DebugView::Anisotropy, "anisotropy"},
         {DebugView::Transmission, "transmission"},
-        {DebugView::AmbientOcclusion, "ambient-occlusion"}};
+        {DebugView::AmbientOcclusion, "ambient-occlusion"},
+        {DebugView::Iridescence, "iridescence"}};
     return t;
 }
 

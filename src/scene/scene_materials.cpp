@@ -72,6 +72,12 @@ void applyFactors(Material& m, const MaterialOverride& o) {
     if (o.thicknessFactor) m.volume.thicknessFactor = *o.thicknessFactor;
     if (o.attenuationColor) m.volume.attenuationColor = *o.attenuationColor;
     if (o.attenuationDistance) m.volume.attenuationDistance = *o.attenuationDistance;
+    if (o.iridescenceFactor) m.iridescence.factor = *o.iridescenceFactor;
+    if (o.iridescenceIor) m.iridescence.ior = *o.iridescenceIor;
+    if (o.iridescenceThickness) {
+        m.iridescence.thicknessMinimum = o.iridescenceThickness->x;
+        m.iridescence.thicknessMaximum = o.iridescenceThickness->y;
+    }
 }
 
 // The materials an override addresses: one by name or index, or all of them for the name "*".

@@ -26,7 +26,8 @@ const std::vector<std::string> kMaterialKeys = {
     "emissiveTexture", "unlit",          "ior",               "specular",
     "specularColor",  "clearcoat",       "clearcoatRoughness", "sheenColor",
     "sheenRoughness", "anisotropy",      "transmission",      "thickness",
-    "attenuationColor", "attenuationDistance"};
+    "attenuationColor", "attenuationDistance", "iridescence", "iridescenceIor",
+    "iridescenceThickness"};
 
 std::optional<glm::quat> parseRotation(Diagnostics& d, const json& v, const std::string& ptr) {
     if (v.is_array()) {
@@ -101,6 +102,11 @@ void parseMaterialFields(ParseContext& ctx, ObjectReader& r, MaterialOverride& m
     r.number("thickness", m.thicknessFactor, kNonNegative);
     r.vec3("attenuationColor", m.attenuationColor, kUnit);
     r.number("attenuationDistance", m.attenuationDistance, kPositive);
+    r.number("iridescence", m.iridescenceFactor, kUnit);
+    r.number("iridescenceIor", m.iridescenceIor, kIor);
+    if (const json* v = r.get("iridescenceThickness"))  // [minimum, maximum] nm; either may be larger
+        if (auto t = readNumbers(d, *v, r.at("iridescenceThickness"), 2, 2, kNonNegative))
+            m.iridescenceThickness = glm::vec2((*t)[0], (*t)[1]);
     if (const json* v = r.get("alphaMode")) {
         // glTF spells these in capitals; accept either spelling.
         json lowered = v->is_string() ? json(lowerCase(v->get<std::string>())) : *v;
