@@ -163,6 +163,7 @@ void main() {
         if (selfShadowed) continue;
         if (max(radiance.r, max(radiance.g, radiance.b)) <= 0.0) continue;  // outside a cone or range
         float visibility = shadowVisibility(lights[i], inWorldPos, s.ng, l, frame.shadow.x, frame.shadow.y);
+        visibility *= parallaxLightVisibility(l);  // the relief's own shadow (no-op without a height map)
         if (i == 0) firstShadow = visibility;
         if (visibility <= 0.0) continue;
         radiance *= visibility;
@@ -250,6 +251,10 @@ void main() {
         case kViewAmbient: color = ambient; break;
         case kViewClearcoat: color = directCoat + iblCoat; break;
         case kViewSheen: color = directSheen + iblSheen; break;
+        case kViewParallax:
+            color = parallaxHit.found ? vec3(parallaxOffset * (0.5 / material.parallax.x) + 0.5, parallaxHit.depth)
+                                       : vec3(0.5, 0.5, 0.0);
+            break;
         case kViewAnisotropy: color = s.anisotropy > 0.0 ? s.anisotropicT * 0.5 + 0.5 : vec3(0.0); break;
         case kViewDepth: {
             float dist = length(frame.cameraPos.xyz - inWorldPos);

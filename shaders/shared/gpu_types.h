@@ -18,7 +18,7 @@ PBR_CONST int kBindingShadowMap = 5;     // depth array, one layer per shadow vi
 PBR_CONST int kBindingShadowViews = 6;   // storage buffer of ShadowView, one per layer
 PBR_CONST int kBindingMaterialUniforms = 0;
 PBR_CONST int kBindingMaterialTextures = 1;  // array of kTextureSlotCount
-PBR_CONST int kTextureSlotCount = 13;
+PBR_CONST int kTextureSlotCount = 14;
 // IBL pre-computation (compute): source cube and target storage image.
 PBR_CONST int kBindingPrefilterSource = 0;
 PBR_CONST int kBindingPrefilterTarget = 1;
@@ -85,6 +85,7 @@ PBR_CONST int kTexSheenRoughness = 9;      // .a × sheen roughness
 PBR_CONST int kTexSpecular = 10;           // .a × specular factor
 PBR_CONST int kTexSpecularColor = 11;      // .rgb (sRGB) × specular colour
 PBR_CONST int kTexAnisotropy = 12;         // .rg direction (tangent space, [-1, 1]), .b × strength
+PBR_CONST int kTexHeight = 13;             // .r height (heightTexture): 1 surface, 0 deepest
 
 struct MaterialUniforms {
     vec4 baseColorFactor;
@@ -99,6 +100,7 @@ struct MaterialUniforms {
     ivec4 texCoordC;      // UV set of clearcoat, clearcoat roughness, clearcoat normal, sheen colour
     ivec4 texCoordD;      // UV set of sheen roughness, specular, specular colour, anisotropy
     vec4 anisotropy;      // KHR_materials_anisotropy: x strength, y cos(rotation), z sin(rotation)
+    vec4 parallax;        // x heightScale (UV units; 0: off), y UV set of the height map
     vec4 uvTransform[2 * kTextureSlotCount]; // per slot two rows of the 3x3 KHR_texture_transform matrix
 };
 

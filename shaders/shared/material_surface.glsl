@@ -10,13 +10,63 @@
 
 bool hasTexture(int slot) { return (material.texCoordB.y & (1 << slot)) != 0; }
 
-vec2 slotUv(int slot, int set) {
-    vec2 uv = set == 1 ? inUv1 : inUv0;
+// Parallax occlusion mapping (shared/parallax.h): the UV offset of the fragment's hit in the
+// relief, added to every texture's UV of the height map's UV set before its transform.
+vec2 parallaxOffset = vec2(0.0);
+int parallaxSet = -1;  // the height map's UV set while an offset applies, else -1
+
+vec2 transformedUv(int slot, vec2 uv) {
     vec4 r0 = material.uvTransform[slot * 2], r1 = material.uvTransform[slot * 2 + 1];
     return vec2(dot(r0.xyz, vec3(uv, 1.0)), dot(r1.xyz, vec3(uv, 1.0)));
 }
 
+vec2 slotUv(int slot, int set) {
+    vec2 uv = set == 1 ? inUv1 : inUv0;
+    if (set == parallaxSet) uv += parallaxOffset;
+    return transformedUv(slot, uv);
+}
+
 vec4 sampleSlot(int slot, int set) { return texture(textures[slot], slotUv(slot, set)); }
+
+// The height map, sampled with its texture-space derivatives taken once before the ray march
+// (inside its loops neighbouring fragments take different paths, so implicit ones are undefined).
+vec2 heightUvDx = vec2(0.0), heightUvDy = vec2(0.0);
+float parallaxHeight(vec2 uv) {
+    return textureGrad(textures[kTexHeight], transformedUv(kTexHeight, uv), heightUvDx, heightUvDy).r;
+}
+#include "shared/parallax.h"
+
+// Where the view ray met the relief, for the lights' self-shadowing (pbr.frag).
+struct ParallaxHit {
+    bool found;  // a march ran (material with a height map, render.parallax on)
+    vec2 uv;         // raw UV of the hit (UV set material.parallax.y)
+    float depth;     // [0, 1] of the relief depth
+    mat3 toTangent;  // world → tangent space
+};
+ParallaxHit parallaxHit = ParallaxHit(false, vec2(0.0), 0.0, mat3(1.0));
+
+// Offsets every texture lookup of the fragment's UV set by the parallax march (a material with a
+// height map and a tangent frame, render.parallax on).
+void applyParallax(mat3 tangentFrame) {
+    if (!hasTexture(kTexHeight) || material.parallax.x <= 0.0 || (frame.features.x & kFeatureParallax) == 0) return;
+    int set = int(material.parallax.y);
+    vec2 uv = set == 1 ? inUv1 : inUv0;
+    vec2 heightUv = transformedUv(kTexHeight, uv);
+    heightUvDx = dFdx(heightUv);
+    heightUvDy = dFdy(heightUv);
+    mat3 toTangent = transpose(tangentFrame);  // orthonormal: t ⟂ n, b = ±n × t
+    vec3 viewTs = toTangent * normalize(frame.cameraPos.xyz - inWorldPos);
+    vec3 hit = parallaxMarch(uv, viewTs, material.parallax.x);
+    parallaxOffset = hit.xy;
+    parallaxSet = set;
+    parallaxHit = ParallaxHit(true, uv + hit.xy, hit.z, toTangent);
+}
+
+// The relief's shadow toward world direction l (1 without parallax).
+float parallaxLightVisibility(vec3 l) {
+    if (!parallaxHit.found) return 1.0;
+    return parallaxShadow(parallaxHit.uv, parallaxHit.depth, parallaxHit.toTangent * l, material.parallax.x);
+}
 
 struct Surface {
     vec3 baseColor;
@@ -99,6 +149,21 @@ bool frontFacing() { return gl_FrontFacing == (inFacing.x > 0.0); }
 
 Surface readSurface() {
     Surface s;
+    // The shading frame first: the parallax march runs in it and moves every texture lookup.
+    vec3 n = normalize(inNormal);
+    vec3 t = inTangent.xyz;
+    s.tangent = length(t) > 0.0 ? normalize(t - n * dot(n, t)) : vec3(0.0);
+    vec3 b = cross(n, s.tangent) * (inTangent.w < 0.0 ? -1.0 : 1.0);
+    // A back face of a double-sided material is the same sheet seen from behind: its surface
+    // normals are the negated front ones, so the whole tangent frame flips (not only n).
+    if (!frontFacing()) {
+        n = -n;
+        s.tangent = -s.tangent;
+        b = -b;
+    }
+    bool hasFrame = material.texCoordB.z != 0 && length(t) > 0.0;
+    if (hasFrame) applyParallax(mat3(s.tangent, b, n));
+
     vec4 base = material.baseColorFactor * inColor;
     if (hasTexture(kTexBaseColor)) base *= sampleSlot(kTexBaseColor, material.texCoordA.x);
     s.baseColor = base.rgb;
@@ -118,27 +183,15 @@ Surface readSurface() {
     s.emissive = material.emissive.rgb;
     if (hasTexture(kTexEmissive)) s.emissive *= sampleSlot(kTexEmissive, material.texCoordB.x).rgb;
 
-    vec3 n = normalize(inNormal);
-    vec3 t = inTangent.xyz;
-    s.tangent = length(t) > 0.0 ? normalize(t - n * dot(n, t)) : vec3(0.0);
-    vec3 b = cross(n, s.tangent) * (inTangent.w < 0.0 ? -1.0 : 1.0);
-    // A back face of a double-sided material is the same sheet seen from behind: its surface
-    // normals are the negated front ones, so the whole tangent frame flips (not only n).
-    if (!frontFacing()) {
-        n = -n;
-        s.tangent = -s.tangent;
-        b = -b;
-    }
     s.ng = n;
     s.normalLength = 1.0;
     s.n = n;
     s.clearcoatNormal = n;
-    bool frame = material.texCoordB.z != 0 && length(t) > 0.0;
-    if (hasTexture(kTexNormal) && frame)
+    if (hasTexture(kTexNormal) && hasFrame)
         s.n = mappedNormal(kTexNormal, material.texCoordA.z, material.params.z, mat3(s.tangent, b, n), s.normalLength);
     readLayers(s);
-    readAnisotropy(s, frame, mat3(s.tangent, b, n));
-    if (s.clearcoat > 0.0 && hasTexture(kTexClearcoatNormal) && frame) {
+    readAnisotropy(s, hasFrame, mat3(s.tangent, b, n));
+    if (s.clearcoat > 0.0 && hasTexture(kTexClearcoatNormal) && hasFrame) {
         float unused;
         s.clearcoatNormal = mappedNormal(kTexClearcoatNormal, material.texCoordC.z, material.alpha.w,
                                          mat3(s.tangent, b, n), unused);

@@ -32,6 +32,7 @@ PBR_CONST int kViewShadow = 21;              // shadow-map visibility of the fir
 PBR_CONST int kViewClearcoat = 22;           // KHR_materials_clearcoat: the coat's reflection
 PBR_CONST int kViewSheen = 23;               // KHR_materials_sheen: the sheen's reflection
 PBR_CONST int kViewAnisotropy = 24;          // KHR_materials_anisotropy: the direction (world), t·0.5 + 0.5
+PBR_CONST int kViewParallax = 25;            // rg UV offset / heightScale · ½ + ½, b hit depth
 
 // Shading features (FrameUniforms.features.x bits): each term beyond the thesis's pipeline can be
 // switched off, so the thesis stays reproducible exactly (docs/shading.md).
@@ -39,6 +40,7 @@ PBR_CONST int kFeatureMultipleScattering = 1;
 PBR_CONST int kFeatureSpecularAntiAliasing = 2;
 PBR_CONST int kFeatureSpecularOcclusion = 4;
 PBR_CONST int kFeatureHorizonOcclusion = 8;
+PBR_CONST int kFeatureParallax = 16;  // parallax occlusion mapping of materials with a height map
 
 // IBL modes (pbr::IblMode).
 PBR_CONST int kIblImportance = 0;

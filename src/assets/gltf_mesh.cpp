@@ -14,26 +14,6 @@
 namespace pbr::gltf {
 namespace {
 
-// The tangent-space texture a material needs tangents for: its normal map, else its clearcoat's,
-// else its anisotropy direction (anisotropy without a texture runs along the UV set 0 tangent).
-const TextureSlot* tangentSpaceMap(const Material& m) {
-    static const TextureSlot kUvSet0;
-    if (m.normal.present()) return &m.normal;
-    if (m.clearcoat.normalTexture.present()) return &m.clearcoat.normalTexture;
-    if (m.anisotropy.texture.present()) return &m.anisotropy.texture;
-    return m.anisotropy.strength > 0.0f ? &kUvSet0 : nullptr;
-}
-
-// The first tangent-space map among the primitive's materials (its own and its variants').
-const TextureSlot* tangentSpaceMap(const Primitive& prim, const std::vector<Material>& materials) {
-    if (prim.material >= 0)
-        if (const TextureSlot* map = tangentSpaceMap(materials[size_t(prim.material)])) return map;
-    for (const std::optional<int>& m : prim.variantMaterials)
-        if (m)
-            if (const TextureSlot* map = tangentSpaceMap(materials[size_t(*m)])) return map;
-    return nullptr;
-}
-
 std::optional<Primitive> convertPrimitive(const Context& ctx, const tinygltf::Primitive& src, const std::string& where,
                                           const std::vector<Material>& materials, size_t variantCount) {
     const int mode = src.mode == -1 ? TINYGLTF_MODE_TRIANGLES : src.mode;

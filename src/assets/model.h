@@ -105,6 +105,10 @@ struct Material {
         float rotation = 0.0f;  // radians, counter-clockwise from the tangent
         TextureSlot texture;    // .rg direction in [-1, 1] (tangent space), .b strength
     } anisotropy;
+    struct Height {  // parallax occlusion mapping (not glTF: the scene override heightTexture)
+        float scale = 0.02f;  // relief depth in UV units (0.02: a 50th of the texture's width)
+        TextureSlot texture;  // .r height: 1 (white) = the surface, 0 = `scale` below it
+    } height;
 };
 
 // JOINTS_n/WEIGHTS_n of a skinned primitive: `sets` groups of four influences per vertex

@@ -65,4 +65,34 @@ void generateTangents(std::vector<Vertex>& vertices, const std::vector<uint32_t>
     }
 }
 
+const TextureSlot* tangentSpaceMap(const Material& m) {
+    static const TextureSlot kUvSet0;
+    if (m.normal.present()) return &m.normal;
+    if (m.clearcoat.normalTexture.present()) return &m.clearcoat.normalTexture;
+    if (m.anisotropy.texture.present()) return &m.anisotropy.texture;
+    if (m.height.texture.present()) return &m.height.texture;
+    return m.anisotropy.strength > 0.0f ? &kUvSet0 : nullptr;
+}
+
+const TextureSlot* tangentSpaceMap(const Primitive& prim, const std::vector<Material>& materials) {
+    if (prim.material >= 0)
+        if (const TextureSlot* map = tangentSpaceMap(materials[size_t(prim.material)])) return map;
+    for (const std::optional<int>& m : prim.variantMaterials)
+        if (m)
+            if (const TextureSlot* map = tangentSpaceMap(materials[size_t(*m)])) return map;
+    return nullptr;
+}
+
+void generateMissingTangents(Model& model) {
+    for (Mesh& mesh : model.meshes)
+        for (Primitive& prim : mesh.primitives) {
+            if (prim.hasTangents || prim.topology != Topology::Triangles) continue;
+            if (const TextureSlot* map = tangentSpaceMap(prim, model.materials)) {
+                generateTangents(prim.vertices, prim.indices, map->texCoord);
+                prim.hasTangents = true;
+                for (MorphTarget& t : prim.targets) t.tangent.clear();  // no base for their deltas
+            }
+        }
+}
+
 }  // namespace pbr

@@ -16,4 +16,16 @@ namespace pbr {
 // an arbitrary unit tangent perpendicular to its normal.
 void generateTangents(std::vector<Vertex>& vertices, const std::vector<uint32_t>& indices, int uvSet);
 
+// The tangent-space texture a material needs tangents for: its normal map, else its clearcoat's,
+// else its anisotropy direction, else its height map (parallax); anisotropy without a texture
+// runs along the UV set 0 tangent. nullptr: the material needs no tangent frame.
+const TextureSlot* tangentSpaceMap(const Material& m);
+
+// The first tangent-space map among the primitive's materials (its own and its variants').
+const TextureSlot* tangentSpaceMap(const Primitive& prim, const std::vector<Material>& materials);
+
+// Generates tangents for the triangle primitives without them whose materials need a frame now
+// (a normal or height map given after loading, by a scene material override).
+void generateMissingTangents(Model& model);
+
 }  // namespace pbr

@@ -40,7 +40,10 @@ Command registerRenderCommand(CLI::App& parent) {
     sub->add_option("--exposure", args->exposure, "Exposure in EV for PNG output (render.exposure, default 0)");
     sub->add_option("--tonemap", args->tonemap, "PNG tone mapper: none, reinhard, aces, neutral (default neutral)");
     sub->add_option("--ibl", args->ibl, "Image-based lighting: importance, split-sum, off (render.ibl)");
-    sub->add_option("--view", args->view, "Debug view: final, basecolor, normal, ..., depth, aa-roughness, specular-occlusion, energy-compensation, shadow, clearcoat, sheen, anisotropy (render.view; docs/shading.md)");
+    sub->add_option("--view", args->view,
+                    "Debug view: final, basecolor, normal, ..., depth, aa-roughness, "
+                    "specular-occlusion, energy-compensation, shadow, clearcoat, sheen, "
+                    "anisotropy, parallax (render.view; docs/shading.md)");
     sub->add_option("--device", args->device, "Vulkan device: INDEX or NAME-SUBSTRING (see 'pbrender info')");
     sub->add_flag("--validate", args->validate, "Enable Vulkan validation (VK_LAYER_KHRONOS_validation, with synchronization validation); any validation message fails the render");
     sub->add_flag("--float", args->fullFloat, "Write EXR as 32-bit float instead of half");

@@ -122,6 +122,7 @@ std::string gpuModelKey(const ModelDesc& desc) {
         if (part.find_first_not_of('|') == std::string::npos) continue;  // factors only: same device data
         key += "\n" + (m.name ? "name:" + *m.name : "index:" + std::to_string(m.index.value_or(-1))) + part;
     }
+    if (!desc.parallax) key += "\nparallax:off";  // height maps dropped, no tangents made for them
     return key;
 }
 

@@ -5,7 +5,7 @@
 namespace pbr {
 namespace {
 
-static_assert(sizeof(shader::MaterialUniforms) == (12 + 2 * shader::kTextureSlotCount) * 16,
+static_assert(sizeof(shader::MaterialUniforms) == (13 + 2 * shader::kTextureSlotCount) * 16,
               "std140 layout of MaterialUniforms");
 
 void writeTransform(shader::MaterialUniforms& u, int slot, const TextureSlot& tex) {
@@ -30,7 +30,8 @@ std::array<MaterialTexture, shader::kTextureSlotCount> materialTextures(const Ma
              {&m.sheen.roughnessTexture, Linear},
              {&m.specular.texture, Linear},
              {&m.specular.colorTexture, Srgb},
-             {&m.anisotropy.texture, Linear}}};
+             {&m.anisotropy.texture, Linear},
+             {&m.height.texture, Linear}}};
 }
 
 shader::MaterialUniforms materialUniforms(const Material& m, bool hasTangents, bool lit) {
@@ -61,6 +62,9 @@ shader::MaterialUniforms materialUniforms(const Material& m, bool hasTangents, b
     u.texCoordC = {sets[5], sets[6], sets[7], sets[8]};
     u.texCoordD = {sets[9], sets[10], sets[11], sets[12]};
     u.anisotropy = {m.anisotropy.strength, std::cos(m.anisotropy.rotation), std::sin(m.anisotropy.rotation), 0.0f};
+    // Without a tangent frame the shader has no tangent space to march in (readSurface skips it).
+    u.parallax = {m.height.texture.present() ? m.height.scale : 0.0f,
+                  float(m.height.texture.texCoord), 0.0f, 0.0f};
     return u;
 }
 

@@ -136,7 +136,8 @@ shader::FrameUniforms frameUniforms(const LoadedScene& loaded, const CameraMatri
     u.features = {(r.multipleScattering ? shader::kFeatureMultipleScattering : 0) |
                       (r.specularAntiAliasing ? shader::kFeatureSpecularAntiAliasing : 0) |
                       (r.specularOcclusion ? shader::kFeatureSpecularOcclusion : 0) |
-                      (r.horizonOcclusion ? shader::kFeatureHorizonOcclusion : 0),
+                      (r.horizonOcclusion ? shader::kFeatureHorizonOcclusion : 0) |
+                      (r.parallax ? shader::kFeatureParallax : 0),
                   needsBrdfTable(loaded) ? 1 : 0, 0, 0};
     u.background = r.backgroundColor;
     u.depthRange = {cam.nearPlane, cam.farPlane, 0.0f, 0.0f};

@@ -6,8 +6,9 @@
 #include <limits>
 
 #include "assets/builtin_models.h"
-#include "assets/model_loader.h"
 #include "assets/material_variants.h"
+#include "assets/model_loader.h"
+#include "assets/tangents.h"
 #include "core/error.h"
 #include "core/log.h"
 #include "scene/scene_json.h"
@@ -60,6 +61,9 @@ LoadedScene loadScene(const Scene& scene, RenderStats& stats, size_t memoryCeili
             selectMaterialVariant(placed.model, desc.variant,
                                   sceneName(scene) + ":/models/" + std::to_string(loaded.models.size()) + "/variant");
         applyMaterialOverrides(placed.model, desc.materials, scene.sourceFile);
+        if (!desc.parallax)
+            for (Material& m : placed.model.materials) m.height.texture = TextureSlot{};
+        generateMissingTangents(placed.model);  // for normal and height maps the overrides added
         placed.transform = desc.transform.toMatrix();
         // Checked model by model, so that a scene of a thousand models stops at the one that
         // crosses the ceiling instead of loading them all first.

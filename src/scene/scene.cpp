@@ -21,7 +21,7 @@ void applyQualityPreset(RenderSettings& r, Quality quality) {
     // The added terms that measured better against Cycles are on; specular anti-aliasing and
     // specular occlusion measured worse on DamagedHelmet and stay opt-in (docs/shading.md).
     const bool thesis = quality == Quality::Thesis;
-    r.multipleScattering = r.horizonOcclusion = r.iblDiffuse = !thesis;
+    r.multipleScattering = r.horizonOcclusion = r.iblDiffuse = r.parallax = !thesis;
     r.specularAntiAliasing = r.specularOcclusion = false;
     r.shadows = !thesis;  // the thesis has no shadows
     r.shadowSoftness = 1.5f;

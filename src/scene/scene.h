@@ -42,12 +42,12 @@ struct MaterialOverride {
     std::optional<bool> doubleSided;
     // KHR_materials_* layers (docs/scene-format.md, Material overrides).
     std::optional<bool> unlit;
-    std::optional<float> ior, specularFactor, clearcoatFactor, clearcoatRoughnessFactor, sheenRoughnessFactor,
-        anisotropyStrength;
+    std::optional<float> ior, specularFactor, clearcoatFactor, clearcoatRoughnessFactor,
+        sheenRoughnessFactor, anisotropyStrength, heightScale;
     std::optional<glm::vec3> specularColorFactor, sheenColorFactor;
     // Texture replacements: resolved absolute paths of image files.
-    std::optional<std::filesystem::path> baseColorTexture, metallicRoughnessTexture,
-        normalTexture, occlusionTexture, emissiveTexture;
+    std::optional<std::filesystem::path> baseColorTexture, metallicRoughnessTexture, normalTexture,
+        occlusionTexture, emissiveTexture, heightTexture;
 
     // The texture replacements with their scene keys, in glTF slot order (the one list that
     // parsing, --dump-scene, input checks and device-model keys walk).
@@ -55,11 +55,13 @@ struct MaterialOverride {
     static auto textureOverrides(Self& m) {
         using Slot = std::conditional_t<std::is_const_v<Self>, const std::optional<std::filesystem::path>,
                                         std::optional<std::filesystem::path>>;
-        return std::array<std::pair<const char*, Slot*>, 5>{{{"baseColorTexture", &m.baseColorTexture},
-                                                             {"metallicRoughnessTexture", &m.metallicRoughnessTexture},
-                                                             {"normalTexture", &m.normalTexture},
-                                                             {"occlusionTexture", &m.occlusionTexture},
-                                                             {"emissiveTexture", &m.emissiveTexture}}};
+        return std::array<std::pair<const char*, Slot*>, 6>{
+            {{"baseColorTexture", &m.baseColorTexture},
+             {"metallicRoughnessTexture", &m.metallicRoughnessTexture},
+             {"normalTexture", &m.normalTexture},
+             {"occlusionTexture", &m.occlusionTexture},
+             {"emissiveTexture", &m.emissiveTexture},
+             {"heightTexture", &m.heightTexture}}};
     }
 };
 
@@ -73,6 +75,7 @@ struct ModelDesc {
     std::optional<size_t> gltfSceneIndex;
     std::string gltfSceneName;
     std::string variant;  // KHR_materials_variants name; empty = the file's default materials
+    bool parallax = true;  // false: the model's height maps (heightTexture overrides) are ignored
 };
 
 // A light from the scene file. Point and spot use the thesis's attenuation (r0 / max(r, 1e-4))²;
@@ -162,6 +165,7 @@ enum class DebugView {
     Clearcoat = shader::kViewClearcoat,
     Sheen = shader::kViewSheen,
     Anisotropy = shader::kViewAnisotropy,
+    Parallax = shader::kViewParallax,
 };
 
 // render.quality: a bundle of defaults (docs/shading.md, Quality presets); keys given beside it win.
@@ -193,6 +197,7 @@ struct RenderSettings {
     bool specularAntiAliasing = false;  // roughness widened by normal variance (Tokuyoshi & Kaplanyan 2019, Toksvig 2004)
     bool specularOcclusion = false;     // occlusion texture → specular (Lagarde & de Rousiers 2014)
     bool horizonOcclusion = true;       // normal-mapped reflections below the geometric horizon
+    bool parallax = true;               // parallax occlusion mapping of height-mapped materials
     // Shadow maps for punctual lights (docs/shading.md, Shadows): one square depth layer per
     // directional or narrow spot light, six per point light; PCF over a disc of `shadowSoftness`
     // shadow-map texels.

@@ -56,6 +56,7 @@ json materialFields(const MaterialOverride& m) {
     if (m.sheenColorFactor) j["sheenColor"] = vec(*m.sheenColorFactor);
     if (m.sheenRoughnessFactor) j["sheenRoughness"] = num(*m.sheenRoughnessFactor);
     if (m.anisotropyStrength) j["anisotropy"] = num(*m.anisotropyStrength);
+    if (m.heightScale) j["heightScale"] = num(*m.heightScale);
     for (const auto& [key, slot] : MaterialOverride::textureOverrides(m))
         if (*slot) j[key] = slot->value().string();
     return j;
@@ -85,6 +86,7 @@ json modelToJson(const ModelDesc& m) {
     else j["path"] = m.path.string();
     j["transform"] = transformToJson(m.transform);
     j["visible"] = m.visible;
+    if (!m.parallax) j["parallax"] = false;
     if (!m.materials.empty()) j["materials"] = materialsToJson(m.materials);
     if (m.gltfSceneIndex) j["scene"] = *m.gltfSceneIndex;
     else if (!m.gltfSceneName.empty()) j["scene"] = m.gltfSceneName;
@@ -201,6 +203,7 @@ json renderToJson(const RenderSettings& r) {
     unlessPreset("specularAntiAliasing", r.specularAntiAliasing, preset.specularAntiAliasing);
     unlessPreset("specularOcclusion", r.specularOcclusion, preset.specularOcclusion);
     unlessPreset("horizonOcclusion", r.horizonOcclusion, preset.horizonOcclusion);
+    unlessPreset("parallax", r.parallax, preset.parallax);
     unlessPreset("shadows", r.shadows, preset.shadows);
     unlessPreset("shadowMapSize", r.shadowMapSize, preset.shadowMapSize);
     unlessPreset("shadowSoftness", r.shadowSoftness, preset.shadowSoftness);

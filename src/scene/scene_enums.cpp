@@ -55,7 +55,8 @@ const EnumTable<DebugView>& debugViewNames() {
         {DebugView::Shadow, "shadow"},
         {DebugView::Clearcoat, "clearcoat"},
         {DebugView::Sheen, "sheen"},
-        {DebugView::Anisotropy, "anisotropy"}};
+        {DebugView::Anisotropy, "anisotropy"},
+        {DebugView::Parallax, "parallax"}};
     return t;
 }
 

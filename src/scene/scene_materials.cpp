@@ -44,6 +44,16 @@ void replaceTexture(Model& model, TextureSlot& slot, const std::filesystem::path
     slot.image = int(model.images.size()) - 1;  // sampler, UV set and transform stay the file's
 }
 
+// glTF has no height map, so its slot takes the sampling of the texture it displaces: the normal
+// map's (sampler, UV set, transform), else the base colour's, else UV set 0 untransformed.
+void addHeightTexture(Model& model, Material& m, const std::filesystem::path& file) {
+    const TextureSlot& like = m.normal.present()      ? m.normal
+                              : m.baseColor.present() ? m.baseColor
+                                                      : TextureSlot{};
+    m.height.texture = like;
+    replaceTexture(model, m.height.texture, file);
+}
+
 }  // namespace
 
 namespace {
@@ -68,6 +78,7 @@ void applyFactors(Material& m, const MaterialOverride& o) {
     if (o.sheenColorFactor) m.sheen.colorFactor = *o.sheenColorFactor;
     if (o.sheenRoughnessFactor) m.sheen.roughnessFactor = *o.sheenRoughnessFactor;
     if (o.anisotropyStrength) m.anisotropy.strength = *o.anisotropyStrength;
+    if (o.heightScale) m.height.scale = *o.heightScale;
 }
 
 // The materials an override addresses: one by name or index, or all of them for the name "*".
@@ -94,6 +105,7 @@ void applyMaterialOverrides(Model& model, const std::vector<MaterialOverride>& o
             if (o.normalTexture) replaceTexture(model, m.normal, *o.normalTexture);
             if (o.occlusionTexture) replaceTexture(model, m.occlusion, *o.occlusionTexture);
             if (o.emissiveTexture) replaceTexture(model, m.emissive, *o.emissiveTexture);
+            if (o.heightTexture) addHeightTexture(model, m, *o.heightTexture);
         }
     }
 }

@@ -20,7 +20,7 @@ const std::vector<std::string> kRenderKeys = {
     "width",      "height",       "msaa",        "ibl",        "samples",           "iblDiffuse",
     "prefilterSamples", "exposure", "tonemap",   "view",       "background",        "quality",
     "supersample", "filter",      "multipleScattering", "specularAntiAliasing", "specularOcclusion",
-    "horizonOcclusion", "shadows", "shadowMapSize", "shadowSoftness"};
+    "horizonOcclusion", "parallax", "shadows", "shadowMapSize", "shadowSoftness"};
 
 void parseGltfCamera(ObjectReader& r, CameraDesc& c, const std::vector<ModelDesc>& models) {
     Diagnostics& d = r.diag;
@@ -146,6 +146,7 @@ void parseRender(ParseContext& ctx, const json& v, const std::string& ptr, Rende
     r.boolean("specularAntiAliasing", s.specularAntiAliasing);
     r.boolean("specularOcclusion", s.specularOcclusion);
     r.boolean("horizonOcclusion", s.horizonOcclusion);
+    r.boolean("parallax", s.parallax);
     r.boolean("shadows", s.shadows);
     r.integer("shadowMapSize", s.shadowMapSize, 16, 8192);
     r.number("shadowSoftness", s.shadowSoftness, Range{0.0, 16.0});

@@ -14,7 +14,7 @@ namespace pbr {
 namespace {
 
 const std::vector<std::string> kModelKeys = {"path",      "builtin", "transform", "visible",
-                                             "materials", "scene",   "variant"};
+                                             "materials", "scene",   "variant",   "parallax"};
 const std::vector<std::string> kTransformKeys = {"translation", "rotation", "scale", "matrix"};
 constexpr Range kIor{1.0, 1e30};  // KHR_materials_ior also allows 0 (a mirror); scenes ask for ≥ 1
 
@@ -25,7 +25,8 @@ const std::vector<std::string> kMaterialKeys = {
     "baseColorTexture", "metallicRoughnessTexture", "normalTexture", "occlusionTexture",
     "emissiveTexture", "unlit",          "ior",               "specular",
     "specularColor",  "clearcoat",       "clearcoatRoughness", "sheenColor",
-    "sheenRoughness", "anisotropy"};
+    "sheenRoughness", "anisotropy",
+    "heightTexture",  "heightScale"};
 
 std::optional<glm::quat> parseRotation(Diagnostics& d, const json& v, const std::string& ptr) {
     if (v.is_array()) {
@@ -96,6 +97,7 @@ void parseMaterialFields(ParseContext& ctx, ObjectReader& r, MaterialOverride& m
     r.vec3("sheenColor", m.sheenColorFactor, kUnit);
     r.number("sheenRoughness", m.sheenRoughnessFactor, kUnit);
     r.number("anisotropy", m.anisotropyStrength, kUnit);
+    r.number("heightScale", m.heightScale, kNonNegative);
     if (const json* v = r.get("alphaMode")) {
         // glTF spells these in capitals; accept either spelling.
         json lowered = v->is_string() ? json(lowerCase(v->get<std::string>())) : *v;
@@ -203,6 +205,7 @@ ModelDesc parseModel(ParseContext& ctx, const json& v, const std::string& ptr) {
                                        m.path.filename().string() + " is " + modelFormatName(*format) + ", not glTF");
     if (const json* t = r.get("transform")) m.transform = parseTransform(ctx, *t, r.at("transform"));
     r.boolean("visible", m.visible);
+    r.boolean("parallax", m.parallax);
     if (const json* mats = r.get("materials")) m.materials = parseMaterials(ctx, *mats, r.at("materials"));
     return m;
 }

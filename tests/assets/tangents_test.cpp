@@ -78,6 +78,31 @@ TEST(Tangents, OrthogonalToTheNormalAndDegenerateUvsHandled) {
     }
 }
 
+TEST(Tangents, MissingOnesAreMadeForMaterialsThatGainAHeightOrNormalMap) {
+    // A model as a loader leaves it: no tangents, materials without tangent-space maps. Giving
+    // material 0 a height map afterwards (a scene override) makes its primitive need a frame.
+    Model model;
+    model.materials.resize(2);
+    model.meshes.resize(1);
+    for (int m = 0; m < 2; ++m) {
+        Primitive prim;
+        prim.vertices = quad([](glm::vec2 p) { return glm::vec2(p.x, 1.0f - p.y); });
+        prim.indices = kQuad;
+        prim.material = m;
+        model.meshes[0].primitives.push_back(prim);
+    }
+    generateMissingTangents(model);
+    EXPECT_FALSE(model.meshes[0].primitives[0].hasTangents) << "nothing needs a frame yet";
+    model.materials[0].height.texture.image = 0;
+    generateMissingTangents(model);
+    ASSERT_TRUE(model.meshes[0].primitives[0].hasTangents);
+    expectTangent(model.meshes[0].primitives[0].vertices, {1, 0, 0}, 1.0f);
+    EXPECT_FALSE(model.meshes[0].primitives[1].hasTangents) << "material 1 has no map";
+    model.materials[1].normal.image = 0;
+    generateMissingTangents(model);
+    EXPECT_TRUE(model.meshes[0].primitives[1].hasTangents);
+}
+
 TEST(Tangents, AgreeWithSuppliedTangentsOfNormalTangentMirrorTest) {
     const auto root = test::assetRoot();
     if (root.empty()) GTEST_SKIP() << "shared assets not found: set PBRENDER_ASSET_ROOT";

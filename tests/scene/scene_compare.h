@@ -25,6 +25,8 @@ inline void expectSameOverride(const MaterialOverride& a, const MaterialOverride
     EXPECT_EQ(a.normalTexture, b.normalTexture);
     EXPECT_EQ(a.occlusionTexture, b.occlusionTexture);
     EXPECT_EQ(a.emissiveTexture, b.emissiveTexture);
+    EXPECT_EQ(a.heightTexture, b.heightTexture);
+    EXPECT_EQ(a.heightScale, b.heightScale);
 }
 
 // Everything but sourceFile (and MaterialOverride::where, which names the file).
@@ -37,6 +39,7 @@ inline void expectSameScene(const Scene& a, const Scene& b) {
         EXPECT_EQ(x.path, y.path);
         EXPECT_EQ(x.builtin, y.builtin);
         EXPECT_EQ(x.visible, y.visible);
+        EXPECT_EQ(x.parallax, y.parallax);
         EXPECT_EQ(x.gltfSceneIndex, y.gltfSceneIndex);
         EXPECT_EQ(x.gltfSceneName, y.gltfSceneName);
         EXPECT_EQ(x.transform.translation, y.transform.translation);
@@ -103,6 +106,7 @@ inline void expectSameScene(const Scene& a, const Scene& b) {
     }
     EXPECT_EQ(r.ambient, s.ambient);
     EXPECT_EQ(r.useGltfLights, s.useGltfLights);
+    EXPECT_EQ(r.parallax, s.parallax);
     EXPECT_EQ(a.outputs, b.outputs);
 }
 
