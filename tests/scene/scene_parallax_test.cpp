@@ -43,7 +43,7 @@ TEST(SceneParallax, KeysParseDumpAndReadBack) {
     EXPECT_FALSE(first.models[0].parallax);
     EXPECT_FALSE(first.render.parallax);
     const json dumped = sceneToJson(first);
-    EXPECT_EQ(dumped["models"][0]["materials"]["plane"]["heightScale"], 0.05f);
+    EXPECT_EQ(dumped["models"][0]["materials"]["plane"]["heightScale"].get<float>(), 0.05f);
     EXPECT_EQ(dumped["models"][0]["materials"]["plane"]["heightTexture"],
               (dir.path / "tex" / "height.png").string());
     EXPECT_EQ(dumped["models"][0]["parallax"], false);
