@@ -18,13 +18,13 @@ using namespace pbr::test;
 namespace fs = std::filesystem;
 
 // A single-channel 8-bit PNG of size × size texels, value(u) per column (u at the texel centre).
-fs::path writeParallaxTestHeight(const std::string& name, int size,
+fs::path writeParallaxTestHeight(const fs::path& dir, const std::string& name, int size,
                                  const std::function<uint8_t(float)>& value) {
     std::vector<uint8_t> texels(size_t(size) * size);
     for (int y = 0; y < size; ++y)
         for (int x = 0; x < size; ++x)
             texels[size_t(y) * size + x] = value((float(x) + 0.5f) / float(size));
-    const fs::path file = testDir() / name;
+    const fs::path file = dir / name;
     auto out = OIIO::ImageOutput::create("png");
     EXPECT_TRUE(out &&
                 out->open(file.string(), OIIO::ImageSpec(size, size, 1, OIIO::TypeDesc::UINT8)));
@@ -35,9 +35,9 @@ fs::path writeParallaxTestHeight(const std::string& name, int size,
 
 // The quad of writeQuadGltf (z = 0 facing +Z, u = (x + 1)/2, v = (1 − y)/2, no TANGENT: the
 // height override makes the loader generate them: T = +X, B = +Y) with a height map.
-pbr::Scene parallaxQuadScene(const fs::path& height, float scale) {
+pbr::Scene parallaxQuadScene(const fs::path& dir, const fs::path& height, float scale) {
     pbr::Scene scene = darkSphereScene();
-    scene.models = {gltfModel(writeQuadGltf(testDir()))};
+    scene.models = {gltfModel(writeQuadGltf(dir))};
     pbr::MaterialOverride& m = material0(scene);
     m.heightTexture = height;
     m.heightScale = scale;
@@ -45,12 +45,13 @@ pbr::Scene parallaxQuadScene(const fs::path& height, float scale) {
 }
 
 TEST(ParallaxRender, ConstantHeightOffsetIsTheClosedFormPerPixel) {
-    const uint8_t level = 102;  // h = 0.4 exactly in 8 bits
+    const fs::path dir = testDir();  // (each call empties it)
+    const uint8_t level = 102;       // h = 0.4 exactly in 8 bits
     const float h = float(level) / 255.0f, scale = 0.08f;
     const fs::path height =
-        writeParallaxTestHeight("parallax_constant.png", 8, [&](float) { return level; });
+        writeParallaxTestHeight(dir, "parallax_constant.png", 8, [&](float) { return level; });
     for (const glm::vec3 eye : {glm::vec3(0.0f, 0.0f, 4.0f), glm::vec3(2.0f, 1.2f, 3.0f)}) {
-        pbr::Scene scene = parallaxQuadScene(height, scale);
+        pbr::Scene scene = parallaxQuadScene(dir, height, scale);
         scene.camera.position = eye;
         scene.render.view = pbr::DebugView::Parallax;
         const pbr::Image image = render(scene);
@@ -80,13 +81,14 @@ TEST(ParallaxRender, ConstantHeightOffsetIsTheClosedFormPerPixel) {
 }
 
 TEST(ParallaxRender, AWallShadowsTheFloorWhereTheLightRayMeetsIt) {
+    const fs::path dir = testDir();  // (each call empties it)
     // Height 0 (the floor) for u < 0.5, 1 (the top) from u = 0.5 on: the wall stands at x = 0. A
     // directional light from +X at tan θ = 2 off the normal; with scale 0.1 the ray from the floor
     // rises through the relief in 0.2 of u: floor within 0.2 of the wall (x in (−0.4, 0)) sees the
     // wall, and within 0.129 (x > −0.258) fully (occlusion (1 − f)² ≥ 1/8 at f ≤ 0.646).
-    const fs::path height = writeParallaxTestHeight("parallax_wall.png", 64,
+    const fs::path height = writeParallaxTestHeight(dir, "parallax_wall.png", 64,
                                                     [](float u) { return u < 0.5f ? 0 : 255; });
-    pbr::Scene scene = parallaxQuadScene(height, 0.1f);
+    pbr::Scene scene = parallaxQuadScene(dir, height, 0.1f);
     scene.camera.position = {0.0f, 0.0f,
                              12.0f};  // nearly orthographic: the view offset stays < 0.005
     scene.camera.fovDeg = 11.0f;
@@ -116,9 +118,10 @@ TEST(ParallaxRender, AWallShadowsTheFloorWhereTheLightRayMeetsIt) {
 }
 
 TEST(ParallaxRender, ZeroScaleAndTheSwitchesRenderAsWithoutAHeightMap) {
-    const fs::path height = writeParallaxTestHeight("parallax_ramp.png", 32,
+    const fs::path dir = testDir();  // (each call empties it)
+    const fs::path height = writeParallaxTestHeight(dir, "parallax_ramp.png", 32,
                                                     [](float u) { return uint8_t(u * 255.0f); });
-    pbr::Scene plain = parallaxQuadScene(height, 0.1f);
+    pbr::Scene plain = parallaxQuadScene(dir, height, 0.1f);
     plain.models[0].materials.clear();
     material0(plain).baseColorTexture = height;  // the ramp as colour: a shift shows
     plain.lights = {pointLight({1.0f, 1.0f, 3.0f}, 1.0f, 3.0f)};
