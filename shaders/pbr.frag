@@ -211,6 +211,7 @@ void main() {
         if (max(radiance.r, max(radiance.g, radiance.b)) <= 0.0) continue;  // outside a cone or range
         vec3 receiverNormal = through && dot(s.ng, l) < 0.0 ? -s.ng : s.ng;  // offset toward the light
         float visibility = shadowVisibility(lights[i], inWorldPos, receiverNormal, l, frame.shadow.x, frame.shadow.y);
+        visibility *= parallaxLightVisibility(l);  // the relief's own shadow (no-op without a height map)
         if (i == 0) firstShadow = visibility;
         if (visibility <= 0.0) continue;
         radiance *= visibility;
@@ -324,6 +325,10 @@ void main() {
         case kViewSheen: color = directSheen + iblSheen; break;
         case kViewTransmission: color = transmitted; break;
         case kViewIridescence: color = filmF; break;
+        case kViewParallax:
+            color = parallaxHit.found ? vec3(parallaxOffset * (0.5 / material.parallax.x) + 0.5, parallaxHit.depth)
+                                       : vec3(0.5, 0.5, 0.0);
+            break;
         case kViewAnisotropy: color = s.anisotropy > 0.0 ? s.anisotropicT * 0.5 + 0.5 : vec3(0.0); break;
         case kViewDepth: {
             float dist = length(frame.cameraPos.xyz - inWorldPos);

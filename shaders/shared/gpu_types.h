@@ -20,7 +20,7 @@ PBR_CONST int kBindingBackdrop = 7;      // the opaque scene behind transmissive
 PBR_CONST int kBindingAmbientOcclusion = 8;  // storage buffer of baked per-vertex AO (pbr.vert)
 PBR_CONST int kBindingMaterialUniforms = 0;
 PBR_CONST int kBindingMaterialTextures = 1;  // array of kTextureSlotCount
-PBR_CONST int kTextureSlotCount = 17;
+PBR_CONST int kTextureSlotCount = 18;
 // IBL pre-computation (compute): source cube and target storage image.
 PBR_CONST int kBindingPrefilterSource = 0;
 PBR_CONST int kBindingPrefilterTarget = 1;
@@ -92,6 +92,7 @@ PBR_CONST int kTexTransmission = 13;       // .r × transmission factor
 PBR_CONST int kTexThickness = 14;          // .g × thickness factor
 PBR_CONST int kTexIridescence = 15;        // .r × iridescence factor
 PBR_CONST int kTexIridescenceThickness = 16;  // .g: mix(thickness minimum, maximum, g)
+PBR_CONST int kTexHeight = 17;             // .r height (heightTexture): 1 surface, 0 deepest
 
 struct MaterialUniforms {
     vec4 baseColorFactor;
@@ -110,6 +111,7 @@ struct MaterialUniforms {
     vec4 attenuation;     // rgb attenuation colour (KHR_materials_volume)
     vec4 iridescence;     // KHR_materials_iridescence: x factor, y film IOR, z/w thickness min/max (nm)
     ivec4 texCoordE;      // UV set of transmission, thickness, iridescence, iridescence thickness
+    vec4 parallax;        // x heightScale (UV units; 0: off), y UV set of the height map
     vec4 uvTransform[2 * kTextureSlotCount]; // per slot two rows of the 3x3 KHR_texture_transform matrix
 };
 

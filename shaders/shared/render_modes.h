@@ -35,6 +35,7 @@ PBR_CONST int kViewAnisotropy = 24;          // KHR_materials_anisotropy: the di
 PBR_CONST int kViewTransmission = 25;        // KHR_materials_transmission: the light through the surface
 PBR_CONST int kViewAmbientOcclusion = 26;    // the baked per-vertex ambient occlusion (1 where none)
 PBR_CONST int kViewIridescence = 27;         // KHR_materials_iridescence: the film's Fresnel at n·v
+PBR_CONST int kViewParallax = 28;            // rg UV offset / heightScale · ½ + ½, b hit depth
 
 // Shading features (FrameUniforms.features.x bits): each term beyond the thesis's pipeline can be
 // switched off, so the thesis stays reproducible exactly (docs/shading.md).
@@ -43,6 +44,7 @@ PBR_CONST int kFeatureSpecularAntiAliasing = 2;
 PBR_CONST int kFeatureSpecularOcclusion = 4;
 PBR_CONST int kFeatureHorizonOcclusion = 8;
 PBR_CONST int kFeatureAmbientOcclusion = 16;
+PBR_CONST int kFeatureParallax = 32;  // parallax occlusion mapping of materials with a height map
 
 // IBL modes (pbr::IblMode).
 PBR_CONST int kIblImportance = 0;

@@ -124,6 +124,10 @@ struct Material {
         float thicknessMaximum = 400.0f;        // nm, at .g = 1 (and without the texture)
         TextureSlot texture, thicknessTexture;  // factor .r, thickness .g
     } iridescence;
+    struct Height {  // parallax occlusion mapping (not glTF: the scene override heightTexture)
+        float scale = 0.02f;  // relief depth in UV units (0.02: a 50th of the texture's width)
+        TextureSlot texture;  // .r height: 1 (white) = the surface, 0 = `scale` below it
+    } height;
 };
 
 // JOINTS_n/WEIGHTS_n of a skinned primitive: `sets` groups of four influences per vertex

@@ -43,7 +43,7 @@ Command registerRenderCommand(CLI::App& parent) {
     sub->add_option("--view", args->view,
                     "Debug view: final, basecolor, normal, ..., depth, aa-roughness, "
                     "specular-occlusion, energy-compensation, shadow, clearcoat, sheen, "
-                    "anisotropy, transmission, ambient-occlusion, iridescence (render.view; docs/shading.md)");
+                    "anisotropy, transmission, ambient-occlusion, iridescence, parallax (render.view; docs/shading.md)");
     sub->add_option("--device", args->device, "Vulkan device: INDEX or NAME-SUBSTRING (see 'pbrender info')");
     sub->add_flag("--validate", args->validate, "Enable Vulkan validation (VK_LAYER_KHRONOS_validation, with synchronization validation); any validation message fails the render");
     sub->add_flag("--float", args->fullFloat, "Write EXR as 32-bit float instead of half");

@@ -5,7 +5,7 @@
 namespace pbr {
 namespace {
 
-static_assert(sizeof(shader::MaterialUniforms) == (16 + 2 * shader::kTextureSlotCount) * 16,
+static_assert(sizeof(shader::MaterialUniforms) == (17 + 2 * shader::kTextureSlotCount) * 16,
               "std140 layout of MaterialUniforms");
 
 void writeTransform(shader::MaterialUniforms& u, int slot, const TextureSlot& tex) {
@@ -34,7 +34,8 @@ std::array<MaterialTexture, shader::kTextureSlotCount> materialTextures(const Ma
              {&m.transmission.texture, Linear},
              {&m.volume.thicknessTexture, Linear},
              {&m.iridescence.texture, Linear},
-             {&m.iridescence.thicknessTexture, Linear}}};
+             {&m.iridescence.thicknessTexture, Linear},
+             {&m.height.texture, Linear}}};
 }
 
 shader::MaterialUniforms materialUniforms(const Material& m, bool hasTangents, bool lit) {
@@ -72,6 +73,9 @@ shader::MaterialUniforms materialUniforms(const Material& m, bool hasTangents, b
     u.attenuation = glm::vec4(m.volume.attenuationColor, 0.0f);
     u.iridescence = {m.iridescence.factor, m.iridescence.ior, m.iridescence.thicknessMinimum,
                      m.iridescence.thicknessMaximum};
+    // Without a tangent frame the shader has no tangent space to march in (readSurface skips it).
+    u.parallax = {m.height.texture.present() ? m.height.scale : 0.0f,
+                  float(m.height.texture.texCoord), 0.0f, 0.0f};
     return u;
 }
 

@@ -21,7 +21,7 @@ void applyQualityPreset(RenderSettings& r, Quality quality) {
     // The added terms that measured better against Cycles are on; specular anti-aliasing and
     // specular occlusion measured worse on DamagedHelmet and stay opt-in (docs/shading.md).
     const bool thesis = quality == Quality::Thesis;
-    r.multipleScattering = r.horizonOcclusion = r.iblDiffuse = !thesis;
+    r.multipleScattering = r.horizonOcclusion = r.iblDiffuse = r.parallax = !thesis;
     r.specularAntiAliasing = r.specularOcclusion = false;
     // Baked AO measured better against Cycles (docs/shading.md, "Baked ambient occlusion") but costs
     // a bake of ~1 s per 12k vertices on two cores: on in `final` only.

@@ -65,6 +65,7 @@ json materialFields(const MaterialOverride& m) {
     if (m.iridescenceThickness)
         j["iridescenceThickness"] =
             json::array({num(m.iridescenceThickness->x), num(m.iridescenceThickness->y)});
+    if (m.heightScale) j["heightScale"] = num(*m.heightScale);
     for (const auto& [key, slot] : MaterialOverride::textureOverrides(m))
         if (*slot) j[key] = slot->value().string();
     return j;
@@ -94,6 +95,7 @@ json modelToJson(const ModelDesc& m) {
     else j["path"] = m.path.string();
     j["transform"] = transformToJson(m.transform);
     j["visible"] = m.visible;
+    if (!m.parallax) j["parallax"] = false;
     if (!m.materials.empty()) j["materials"] = materialsToJson(m.materials);
     if (m.gltfSceneIndex) j["scene"] = *m.gltfSceneIndex;
     else if (!m.gltfSceneName.empty()) j["scene"] = m.gltfSceneName;
@@ -213,6 +215,7 @@ json renderToJson(const RenderSettings& r) {
     unlessPreset("ambientOcclusion", r.ambientOcclusion, preset.ambientOcclusion);
     unlessPreset("ambientOcclusionSamples", r.ambientOcclusionSamples, preset.ambientOcclusionSamples);
     unlessPreset("ambientOcclusionDistance", r.ambientOcclusionDistance, preset.ambientOcclusionDistance);
+    unlessPreset("parallax", r.parallax, preset.parallax);
     unlessPreset("shadows", r.shadows, preset.shadows);
     unlessPreset("shadowMapSize", r.shadowMapSize, preset.shadowMapSize);
     unlessPreset("shadowSoftness", r.shadowSoftness, preset.shadowSoftness);

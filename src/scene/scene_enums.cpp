@@ -58,7 +58,8 @@ const EnumTable<DebugView>& debugViewNames() {
         {DebugView::Anisotropy, "anisotropy"},
         {DebugView::Transmission, "transmission"},
         {DebugView::AmbientOcclusion, "ambient-occlusion"},
-        {DebugView::Iridescence, "iridescence"}};
+        {DebugView::Iridescence, "iridescence"},
+        {DebugView::Parallax, "parallax"}};
     return t;
 }
 

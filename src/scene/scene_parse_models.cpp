@@ -14,7 +14,7 @@ namespace pbr {
 namespace {
 
 const std::vector<std::string> kModelKeys = {"path",      "builtin", "transform", "visible",
-                                             "materials", "scene",   "variant"};
+                                             "materials", "scene",   "variant",   "parallax"};
 const std::vector<std::string> kTransformKeys = {"translation", "rotation", "scale", "matrix"};
 constexpr Range kIor{1.0, 1e30};  // KHR_materials_ior also allows 0 (a mirror); scenes ask for ≥ 1
 
@@ -27,7 +27,7 @@ const std::vector<std::string> kMaterialKeys = {
     "specularColor",  "clearcoat",       "clearcoatRoughness", "sheenColor",
     "sheenRoughness", "anisotropy",      "transmission",      "thickness",
     "attenuationColor", "attenuationDistance", "iridescence", "iridescenceIor",
-    "iridescenceThickness"};
+    "iridescenceThickness", "heightTexture", "heightScale"};
 
 std::optional<glm::quat> parseRotation(Diagnostics& d, const json& v, const std::string& ptr) {
     if (v.is_array()) {
@@ -107,6 +107,7 @@ void parseMaterialFields(ParseContext& ctx, ObjectReader& r, MaterialOverride& m
     if (const json* v = r.get("iridescenceThickness"))  // [minimum, maximum] nm; either may be larger
         if (auto t = readNumbers(d, *v, r.at("iridescenceThickness"), 2, 2, kNonNegative))
             m.iridescenceThickness = glm::vec2((*t)[0], (*t)[1]);
+    r.number("heightScale", m.heightScale, kNonNegative);
     if (const json* v = r.get("alphaMode")) {
         // glTF spells these in capitals; accept either spelling.
         json lowered = v->is_string() ? json(lowerCase(v->get<std::string>())) : *v;
@@ -214,6 +215,7 @@ ModelDesc parseModel(ParseContext& ctx, const json& v, const std::string& ptr) {
                                        m.path.filename().string() + " is " + modelFormatName(*format) + ", not glTF");
     if (const json* t = r.get("transform")) m.transform = parseTransform(ctx, *t, r.at("transform"));
     r.boolean("visible", m.visible);
+    r.boolean("parallax", m.parallax);
     if (const json* mats = r.get("materials")) m.materials = parseMaterials(ctx, *mats, r.at("materials"));
     return m;
 }
