@@ -32,9 +32,12 @@ layout(set = 1, binding = kBindingMaterialTextures) uniform sampler2D textures[k
 
 layout(location = 0) out vec4 outColor;
 
-// Set in the pipelines of transmissive draws only (Pipelines::forward): the transmission code,
-// compiled out elsewhere, would cost every pipeline's JIT time and memory (120 MB on lavapipe).
-layout(constant_id = 0) const bool kTransmissionPipeline = false;
+// The material features this pipeline is specialised for (kMaterialFeature* bits, set by
+// Pipelines::forward): the code of the others is compiled out.
+layout(constant_id = 0) const int kMaterialFeatures = 0;
+const bool kTransmissionPipeline = (kMaterialFeatures & kMaterialFeatureTransmission) != 0;
+const bool kIridescencePipeline = (kMaterialFeatures & kMaterialFeatureIridescence) != 0;
+const bool kParallaxPipeline = (kMaterialFeatures & kMaterialFeatureParallax) != 0;
 
 #include "shared/material_surface.glsl"
 
@@ -117,7 +120,7 @@ void main() {
     vec3 f90 = layeredF90(s.metallic, s.specularWeight);
     // KHR_materials_iridescence: the film's Fresnel F_film at n·v (iridescence.h, as the Sample
     // Viewer evaluates it once per pixel) replaces the base's Fresnel by the share `film`.
-    float film = s.iridescence > 0.0 ? s.iridescence : 0.0;
+    float film = kIridescencePipeline && s.iridescence > 0.0 ? s.iridescence : 0.0;
     vec3 filmF = film > 0.0 ? iridescentFresnel(material.iridescence.y, NoV, s.iridescenceThickness, f0, f90) : vec3(0.0);
     vec3 compensationF0 = mix(f0, filmF, film);  // the specular lobe's F0 for its compensation
     int features = frame.features.x;

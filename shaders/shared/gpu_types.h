@@ -70,6 +70,13 @@ struct FrameUniforms {
     vec4 sh[9];         // irradiance SH, pre-convolved: E(n)/π = Σ sh[i] Y_i(n)
 };
 
+// Material features a forward pipeline is specialised for (pbr.frag's kMaterialFeatures; a draw's
+// Draw::materialFeatures): code no material of a draw uses is compiled out — on lavapipe, compiled
+// into every pipeline, transmission alone raised a plain scene's peak memory by 120 MB.
+PBR_CONST int kMaterialFeatureTransmission = 1;
+PBR_CONST int kMaterialFeatureIridescence = 2;
+PBR_CONST int kMaterialFeatureParallax = 4;
+
 PBR_CONST int kAlphaOpaque = 0;
 PBR_CONST int kAlphaMask = 1;
 PBR_CONST int kAlphaBlend = 2;

@@ -49,7 +49,9 @@ ParallaxHit parallaxHit = ParallaxHit(false, vec2(0.0), 0.0, mat3(1.0));
 // Offsets every texture lookup of the fragment's UV set by the parallax march (a material with a
 // height map and a tangent frame, render.parallax on).
 void applyParallax(mat3 tangentFrame) {
-    if (!hasTexture(kTexHeight) || material.parallax.x <= 0.0 || (frame.features.x & kFeatureParallax) == 0) return;
+    if (!kParallaxPipeline || !hasTexture(kTexHeight) || material.parallax.x <= 0.0 ||
+        (frame.features.x & kFeatureParallax) == 0)
+        return;
     int set = int(material.parallax.y);
     vec2 uv = set == 1 ? inUv1 : inUv0;
     vec2 heightUv = transformedUv(kTexHeight, uv);

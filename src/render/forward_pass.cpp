@@ -55,7 +55,7 @@ struct ScenePass {
 
     void draw(std::span<const Draw> list) {
         for (const Draw& d : list) {
-            const vk::Pipeline wanted = pipes.forward(d.topology, d.deformed, d.blend, d.transmissive);
+            const vk::Pipeline wanted = pipes.forward(d.topology, d.deformed, d.blend, d.materialFeatures);
             if (wanted != bound) cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, bound = wanted);
             if (d.deformed)
                 cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *pipes.layout, 2, {d.deform.set},

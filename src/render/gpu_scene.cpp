@@ -370,6 +370,7 @@ void refreshScene(GpuScene& gpuScene, const LoadedScene& scene, const BakedOcclu
                 draw.constants = {world, normalMatrixFor(world)};
                 draw.blend = mat.alphaMode == AlphaMode::Blend;
                 draw.transmissive = mat.transmissive() && !mat.unlit && prim.topology == Topology::Triangles;
+                draw.materialFeatures = materialFeatures(mat, draw.transmissive);
                 draw.masked = mat.alphaMode == AlphaMode::Mask;
                 draw.doubleSided = mat.doubleSided;
                 draw.mirrored = draw.constants.normalMatrix[3][3] < 0.0f;

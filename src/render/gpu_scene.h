@@ -39,6 +39,7 @@ struct Draw {
     bool blend = false;
     // KHR_materials_transmission: drawn after the backdrop is taken (forward_pass.h), casts no shadow.
     bool transmissive = false;
+    int materialFeatures = 0;  // shader::kMaterialFeature* bits its material uses (Pipelines::forward)
     bool masked = false;  // alpha mask: the shadow pass must test the base colour's alpha
     bool doubleSided = false;
     bool mirrored = false;  // negative determinant: winding flips

@@ -38,6 +38,13 @@ std::array<MaterialTexture, shader::kTextureSlotCount> materialTextures(const Ma
              {&m.height.texture, Linear}}};
 }
 
+int materialFeatures(const Material& m, bool transmissive) {
+    if (m.unlit) return 0;
+    return (transmissive ? shader::kMaterialFeatureTransmission : 0) |
+           (m.iridescence.factor > 0.0f ? shader::kMaterialFeatureIridescence : 0) |
+           (m.height.texture.present() && m.height.scale > 0.0f ? shader::kMaterialFeatureParallax : 0);
+}
+
 shader::MaterialUniforms materialUniforms(const Material& m, bool hasTangents, bool lit) {
     shader::MaterialUniforms u{};
     u.baseColorFactor = m.baseColorFactor;

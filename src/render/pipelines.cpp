@@ -122,44 +122,21 @@ gpu::GraphicsPipelineDesc forwardDesc(vk::PipelineLayout layout, vk::SampleCount
 
 }  // namespace
 
-vk::Pipeline Pipelines::deformed(bool blendPipeline) const {
-    vk::raii::Pipeline& pipeline = blendPipeline ? blendDeformed_ : opaqueDeformed_;
-    if (!*pipeline)
-        pipeline = gpu::createGraphicsPipeline(*device_, forwardDesc(*layout, samples, blendPipeline, pbr_deformed_vert_spv));
-    return *pipeline;
-}
-
-vk::Pipeline Pipelines::forward(Topology topology, bool deformedDraw, bool blendPipeline, bool transmissive) const {
-    if (topology == Topology::Triangles && transmissive) {
-        vk::raii::Pipeline& pipeline = transmissive_[deformedDraw][blendPipeline];
-        if (!*pipeline) {
-            gpu::GraphicsPipelineDesc desc =
-                forwardDesc(*layout, samples, blendPipeline,
-                            deformedDraw ? std::span<const uint32_t>(pbr_deformed_vert_spv)
-                                         : std::span<const uint32_t>(pbr_vert_spv));
-            static constexpr vk::Bool32 kOn = VK_TRUE;  // pbr.frag's kTransmissionPipeline
-            desc.specializationEntries = {{0, 0, sizeof kOn}};
-            desc.specializationData = std::as_bytes(std::span(&kOn, 1));
-            pipeline = gpu::createGraphicsPipeline(*device_, desc);
-        }
-        return *pipeline;
-    }
-    if (topology == Topology::Triangles)
-        return deformedDraw ? deformed(blendPipeline) : blendPipeline ? *blend : *opaque;
-    const bool points = topology == Topology::Points;
-    vk::raii::Pipeline& pipeline = pointLinePipelines_[points][deformedDraw][blendPipeline];
-    if (!*pipeline) {
-        gpu::GraphicsPipelineDesc desc =
-            forwardDesc(*layout, samples, blendPipeline,
-                        deformedDraw ? std::span<const uint32_t>(pbr_deformed_vert_spv)
-                                     : std::span<const uint32_t>(pbr_vert_spv));
-        // 1 px points (the vertex shaders write gl_PointSize 1) and 1 px lines need neither
-        // largePoints nor wideLines. Culling does not apply to them.
-        desc.topology =
-            points ? vk::PrimitiveTopology::ePointList : vk::PrimitiveTopology::eLineList;
-        pipeline = gpu::createGraphicsPipeline(*device_, desc);
-    }
-    return *pipeline;
+vk::Pipeline Pipelines::forward(Topology topology, bool deformedDraw, bool blendPipeline, int materialFeatures) const {
+    if (topology == Topology::Triangles && !deformedDraw && !blendPipeline && materialFeatures == 0) return *opaque;
+    const auto key = std::tuple{topology, deformedDraw, blendPipeline, materialFeatures};
+    if (auto it = variants_.find(key); it != variants_.end()) return *it->second;
+    gpu::GraphicsPipelineDesc desc = forwardDesc(*layout, samples, blendPipeline,
+                                                 deformedDraw ? std::span<const uint32_t>(pbr_deformed_vert_spv)
+                                                              : std::span<const uint32_t>(pbr_vert_spv));
+    // 1 px points (the vertex shaders write gl_PointSize 1) and 1 px lines need neither
+    // largePoints nor wideLines. Culling does not apply to them.
+    if (topology != Topology::Triangles)
+        desc.topology = topology == Topology::Points ? vk::PrimitiveTopology::ePointList : vk::PrimitiveTopology::eLineList;
+    const int32_t features = materialFeatures;  // pbr.frag's kMaterialFeatures
+    desc.specializationEntries = {{0, 0, sizeof features}};
+    desc.specializationData = std::as_bytes(std::span(&features, 1));
+    return *variants_.emplace(key, gpu::createGraphicsPipeline(*device_, desc)).first->second;
 }
 
 Pipelines::Pipelines(const gpu::Context& ctx, vk::SampleCountFlagBits sampleCount) : samples(sampleCount) {
@@ -178,7 +155,6 @@ Pipelines::Pipelines(const gpu::Context& ctx, vk::SampleCountFlagBits sampleCoun
                                           .pPushConstantRanges = &push});
 
     opaque = gpu::createGraphicsPipeline(device, forwardDesc(*layout, samples, false, pbr_vert_spv));
-    blend = gpu::createGraphicsPipeline(device, forwardDesc(*layout, samples, true, pbr_vert_spv));
 
     gpu::GraphicsPipelineDesc skyDesc;
     skyDesc.vertexSpirv = sky_vert_spv;

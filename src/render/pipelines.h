@@ -2,6 +2,9 @@
 // reused for every frame (pipeline creation JIT-compiles shaders on lavapipe, which is slow).
 #pragma once
 
+#include <map>
+#include <tuple>
+
 #include <glm/glm.hpp>
 
 #include "assets/model.h"
@@ -52,27 +55,19 @@ struct Pipelines {
     vk::raii::DescriptorSetLayout materialLayout = nullptr;
     vk::raii::PipelineLayout layout = nullptr;
     vk::raii::Pipeline opaque = nullptr;  // OPAQUE and MASK materials; cull mode/front face dynamic
-    vk::raii::Pipeline blend = nullptr;   // BLEND materials: premultiplied over, no depth write
     vk::raii::Pipeline sky = nullptr;     // full-screen environment background
     vk::raii::DescriptorSetLayout deformLayout = nullptr;  // set 2: pose, influences, morph deltas
 
-    // opaque/blend with pbr_deformed.vert (skinned and morphed draws), built on first use: most
-    // scenes have none, and pipeline creation JIT-compiles on lavapipe.
-    vk::Pipeline deformed(bool blend) const;
-
-    // The forward pipeline of a draw: opaque or blend, pbr.vert or pbr_deformed.vert, and its
-    // topology (line and point lists are built on first use, like the deformed ones). Triangle
-    // draws of transmissive materials get pipelines with pbr.frag's transmission code, also
-    // built on first use.
-    vk::Pipeline forward(Topology topology, bool deformed, bool blend, bool transmissive = false) const;
+    // The forward pipeline of a draw: opaque or blend (BLEND materials: premultiplied over, no
+    // depth write), pbr.vert or pbr_deformed.vert (skinned and morphed draws), its topology, and
+    // the material features (shader::kMaterialFeature* bits) pbr.frag is specialised for. Every
+    // combination but `opaque` is built on first use: pipeline creation JIT-compiles on lavapipe
+    // (about 30 ms each here), and what a scene does not draw would cost every scene its time and memory.
+    vk::Pipeline forward(Topology topology, bool deformed, bool blend, int materialFeatures = 0) const;
 
   private:
     const vk::raii::Device* device_ = nullptr;
-    mutable vk::raii::Pipeline opaqueDeformed_ = nullptr, blendDeformed_ = nullptr;
-    mutable vk::raii::Pipeline transmissive_[2][2] = {{nullptr, nullptr}, {nullptr, nullptr}};  // [deformed][blend]
-    // [lines 0, points 1][deformed][blend]
-    mutable vk::raii::Pipeline pointLinePipelines_[2][2][2] = {
-        {{nullptr, nullptr}, {nullptr, nullptr}}, {{nullptr, nullptr}, {nullptr, nullptr}}};
+    mutable std::map<std::tuple<Topology, bool, bool, int>, vk::raii::Pipeline> variants_;
 };
 
 }  // namespace pbr
