@@ -92,8 +92,8 @@ void recordForwardPass(const vk::raii::CommandBuffer& cmd, const FrameTargets& t
                     vk::ImageAspectFlagBits::eDepth);
     if (msaa)
         gpu::transition(cmd, t.resolved, vk::ImageLayout::eUndefined, vk::ImageLayout::eColorAttachmentOptimal);
-    const auto firstTransmissive = std::find_if(draws.begin(), draws.end(), [](const Draw& d) { return d.transmissive || d.blend; });
-    const bool split = backdrop && std::any_of(draws.begin(), draws.end(), [](const Draw& d) { return d.transmissive; });
+    const auto firstTransmissive = std::find_if(draws.begin(), draws.end(), [](const Draw& d) { return d.transmissive() || d.blend; });
+    const bool split = backdrop && std::any_of(draws.begin(), draws.end(), [](const Draw& d) { return d.transmissive(); });
     const gpu::Image& result = t.result();
     ScenePass pass{cmd, t, pipes, frameSet};
     pass.begin(r, true, split);

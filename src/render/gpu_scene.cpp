@@ -311,7 +311,7 @@ namespace {
 bool sameInstancedDraw(const Draw& d, const Draw& next) {
     return !d.blend && !next.blend && !d.deformed && !next.deformed && d.vertices == next.vertices &&
            d.indices == next.indices && d.indexCount == next.indexCount && d.material == next.material &&
-           d.masked == next.masked && d.transmissive == next.transmissive && d.doubleSided == next.doubleSided && d.mirrored == next.mirrored &&
+           d.masked == next.masked && d.doubleSided == next.doubleSided && d.mirrored == next.mirrored &&
            d.topology == next.topology && !d.facingPerVertex && !next.facingPerVertex;
 }
 
@@ -369,8 +369,7 @@ void refreshScene(GpuScene& gpuScene, const LoadedScene& scene, const BakedOcclu
                     {mi, prim.material, prim.hasTangents, prim.lit})];
                 draw.constants = {world, normalMatrixFor(world)};
                 draw.blend = mat.alphaMode == AlphaMode::Blend;
-                draw.transmissive = mat.transmissive() && !mat.unlit && prim.topology == Topology::Triangles;
-                draw.materialFeatures = materialFeatures(mat, draw.transmissive);
+                draw.materialFeatures = materialFeatures(mat, prim.topology);
                 draw.masked = mat.alphaMode == AlphaMode::Mask;
                 draw.doubleSided = mat.doubleSided;
                 draw.mirrored = draw.constants.normalMatrix[3][3] < 0.0f;
@@ -399,7 +398,7 @@ void refreshScene(GpuScene& gpuScene, const LoadedScene& scene, const BakedOcclu
     }
     // Opaque, then transmissive (they see the opaque scene through the backdrop), then blended.
     std::stable_sort(gpuScene.draws.begin(), gpuScene.draws.end(), [](const Draw& a, const Draw& b) {
-        const auto rank = [](const Draw& d) { return d.blend ? 2 : d.transmissive ? 1 : 0; };
+        const auto rank = [](const Draw& d) { return d.blend ? 2 : d.transmissive() ? 1 : 0; };
         return rank(a) < rank(b);
     });
     mergeInstancedDraws(gpuScene);

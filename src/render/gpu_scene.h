@@ -37,9 +37,9 @@ struct Draw {
     uint32_t instanceCount = 1;
     std::span<const DrawConstants> instanceConstants;  // those elements, as written (mapped memory)
     bool blend = false;
-    // KHR_materials_transmission: drawn after the backdrop is taken (forward_pass.h), casts no shadow.
-    bool transmissive = false;
     int materialFeatures = 0;  // shader::kMaterialFeature* bits its material uses (Pipelines::forward)
+    // KHR_materials_transmission: drawn after the backdrop is taken (forward_pass.h), casts no shadow.
+    bool transmissive() const { return (materialFeatures & shader::kMaterialFeatureTransmission) != 0; }
     bool masked = false;  // alpha mask: the shadow pass must test the base colour's alpha
     bool doubleSided = false;
     bool mirrored = false;  // negative determinant: winding flips

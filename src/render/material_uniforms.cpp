@@ -38,8 +38,9 @@ std::array<MaterialTexture, shader::kTextureSlotCount> materialTextures(const Ma
              {&m.height.texture, Linear}}};
 }
 
-int materialFeatures(const Material& m, bool transmissive) {
+int materialFeatures(const Material& m, Topology topology) {
     if (m.unlit) return 0;
+    const bool transmissive = m.transmissive() && topology == Topology::Triangles;
     return (transmissive ? shader::kMaterialFeatureTransmission : 0) |
            (m.iridescence.factor > 0.0f ? shader::kMaterialFeatureIridescence : 0) |
            (m.height.texture.present() && m.height.scale > 0.0f ? shader::kMaterialFeatureParallax : 0);

@@ -25,8 +25,9 @@ std::array<MaterialTexture, shader::kTextureSlotCount> materialTextures(const Ma
 // (layers.y = 2; KHR_materials_unlit is 1).
 shader::MaterialUniforms materialUniforms(const Material& m, bool hasTangents, bool lit = true);
 
-// The shader::kMaterialFeature* bits of what the material's draws need compiled into pbr.frag
-// (Pipelines::forward); `transmissive` as the draw decides it (Draw::transmissive).
-int materialFeatures(const Material& m, bool transmissive);
+// The shader::kMaterialFeature* bits of what the material's draws of `topology` need compiled
+// into pbr.frag (Pipelines::forward). Transmission applies to triangles only (points and lines
+// are drawn opaque); an unlit material needs none.
+int materialFeatures(const Material& m, Topology topology);
 
 }  // namespace pbr

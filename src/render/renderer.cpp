@@ -358,7 +358,7 @@ const gpu::Buffer& Renderer::Impl::readbackFor(int slot, vk::Extent2D extent) {
 }
 
 const TransmissionBackdrop* Renderer::Impl::backdropFor(std::span<const Draw> draws) {
-    if (std::none_of(draws.begin(), draws.end(), [](const Draw& d) { return d.transmissive; })) return nullptr;
+    if (std::none_of(draws.begin(), draws.end(), [](const Draw& d) { return d.transmissive(); })) return nullptr;
     if (!backdrop || backdrop->extent() != targets->extent) {
         frameSets.reset();  // points at the old backdrop
         backdrop.reset();

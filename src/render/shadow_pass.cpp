@@ -16,7 +16,7 @@ namespace {
 
 // Blended and transmissive surfaces let light through (no coloured or caustic shadows are
 // modelled); points and lines cast none.
-bool castsShadow(const Draw& d) { return !d.blend && !d.transmissive && d.topology == Topology::Triangles; }
+bool castsShadow(const Draw& d) { return !d.blend && !d.transmissive() && d.topology == Topology::Triangles; }
 
 // The bytes that decide a shadow image's content; empty when it must be redrawn regardless.
 std::vector<std::byte> contentKey(std::span<const Draw> draws, std::span<const shader::ShadowView> views) {
