@@ -81,11 +81,24 @@ struct ScenePass {
     }
 };
 
+// Switches the frame's debug view between two passes of one command buffer.
+void writeDebugView(const vk::raii::CommandBuffer& cmd, const DebugViewSlot& slot) {
+    using Stage = vk::PipelineStageFlagBits2;
+    using Access = vk::AccessFlagBits2;
+    const auto barrier = [&](Stage src, Access srcAccess, Stage dst, Access dstAccess) {
+        const vk::MemoryBarrier2 b{.srcStageMask = src, .srcAccessMask = srcAccess, .dstStageMask = dst, .dstAccessMask = dstAccess};
+        cmd.pipelineBarrier2({.memoryBarrierCount = 1, .pMemoryBarriers = &b});
+    };
+    barrier(Stage::eAllGraphics, Access::eUniformRead, Stage::eAllTransfer, Access::eTransferWrite);
+    cmd.updateBuffer<int32_t>(slot.buffer, slot.offset, slot.view);
+    barrier(Stage::eAllTransfer, Access::eTransferWrite, Stage::eAllGraphics, Access::eUniformRead);
+}
+
 }  // namespace
 
 void recordForwardPass(const vk::raii::CommandBuffer& cmd, const FrameTargets& t, const Pipelines& pipes,
                        vk::DescriptorSet frameSet, std::span<const Draw> draws, const RenderSettings& r,
-                       const TransmissionBackdrop* backdrop, vk::Buffer readback) {
+                       const TransmissionBackdrop* backdrop, const DebugViewSlot& viewSlot, vk::Buffer readback) {
     const bool msaa = t.samples != vk::SampleCountFlagBits::e1;
     gpu::transition(cmd, t.color, vk::ImageLayout::eUndefined, vk::ImageLayout::eColorAttachmentOptimal);
     gpu::transition(cmd, t.depth, vk::ImageLayout::eUndefined, vk::ImageLayout::eDepthAttachmentOptimal,
@@ -108,7 +121,14 @@ void recordForwardPass(const vk::raii::CommandBuffer& cmd, const FrameTargets& t
         if (msaa) gpu::transition(cmd, t.color, vk::ImageLayout::eColorAttachmentOptimal, vk::ImageLayout::eColorAttachmentOptimal);
         gpu::transition(cmd, t.depth, vk::ImageLayout::eDepthAttachmentOptimal, vk::ImageLayout::eDepthAttachmentOptimal,
                         vk::ImageAspectFlagBits::eDepth);
-        pass.begin(r, false, false);
+        if (viewSlot.view == shader::kViewFinal) {
+            pass.begin(r, false, false);
+        } else {  // the opaque scene was drawn in the final view for the backdrop: again in this one
+            writeDebugView(cmd, viewSlot);
+            pass.begin(r, true, false);
+            pass.draw(std::span(draws.begin(), firstTransmissive));
+            if (r.background == BackgroundKind::Environment) pass.sky();
+        }
     }
     pass.draw(std::span(firstTransmissive, draws.end()));
     cmd.endRendering();

@@ -15,10 +15,20 @@
 
 namespace pbr {
 
+// Where the frame's debug view (FrameUniforms.modes.y) lives in its uniform buffer. With a
+// backdrop, the caller writes the final view there: what transmissive surfaces show through them
+// is the opaque scene as it looks, whatever term is being viewed. For another view the pass then
+// writes `view` and draws the opaque scene again in it before the transmissive draws.
+struct DebugViewSlot {
+    vk::Buffer buffer;
+    vk::DeviceSize offset = 0;
+    int32_t view = 0;
+};
+
 // `draws` in the order opaque (not transmissive), transmissive (not blended), blended. `backdrop`
 // is required when a draw is transmissive; it must be of the targets' extent.
 void recordForwardPass(const vk::raii::CommandBuffer& cmd, const FrameTargets& targets, const Pipelines& pipes,
                        vk::DescriptorSet frameSet, std::span<const Draw> draws, const RenderSettings& settings,
-                       const TransmissionBackdrop* backdrop, vk::Buffer readback);
+                       const TransmissionBackdrop* backdrop, const DebugViewSlot& viewSlot, vk::Buffer readback);
 
 }  // namespace pbr

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstring>
 #include <map>
 #include <optional>
@@ -33,7 +34,8 @@ static_assert(sizeof(shader::GpuLight) == 64, "std430 layout of GpuLight");
 struct Renderer::Impl {
     Impl(const GpuOptions& options, const std::filesystem::path& cacheDir) : ctx(options), defaults(ctx) {
         if (!cacheDir.empty()) iblCache.emplace(cacheDir);
-        frameUniforms = gpu::createHostBuffer(ctx, sizeof(shader::FrameUniforms), vk::BufferUsageFlagBits::eUniformBuffer);
+        frameUniforms = gpu::createHostBuffer(ctx, sizeof(shader::FrameUniforms),
+                                              vk::BufferUsageFlagBits::eUniformBuffer | vk::BufferUsageFlagBits::eTransferDst);
     }
 
     const Pipelines& pipelinesFor(vk::SampleCountFlagBits samples) {
@@ -383,10 +385,14 @@ void Renderer::Impl::renderView(const LoadedScene& loaded, const Pipelines& pipe
         viewUniforms.backdrop = {float(backdropImage->mipLevels()), std::log2(float(std::max(e.width, e.height))), 0.0f,
                                  0.0f};
     }
+    // With a backdrop, the opaque scene is drawn in the final view first (forward_pass.h).
+    const DebugViewSlot viewSlot{*frameUniforms.buffer, offsetof(shader::FrameUniforms, modes) + sizeof(int32_t),
+                                 viewUniforms.modes.y};
+    if (backdropImage) viewUniforms.modes.y = shader::kViewFinal;
     std::memcpy(frameUniforms.mapped, &viewUniforms, sizeof viewUniforms);
     const FrameTargets& t = *targets;
     ctx.submitAndWait([&](const vk::raii::CommandBuffer& cmd) {
-        recordForwardPass(cmd, t, pipes, set, draws, r, backdropImage, *target.buffer);
+        recordForwardPass(cmd, t, pipes, set, draws, r, backdropImage, viewSlot, *target.buffer);
     });
 }
 

@@ -6,6 +6,8 @@
 // evaluation of shaders/shared/transmission.h.
 #include <gtest/gtest.h>
 
+#include <glm/gtc/quaternion.hpp>
+
 #include "render/render_test_util.h"
 #include "shared/transmission.h"
 
@@ -109,6 +111,35 @@ TEST(TransmissionRender, ThicknessScalesWithTheModel) {
     const glm::vec3 transmittance = glm::pow(glm::vec3(0.2f, 0.5f, 0.9f), glm::vec3(0.6f / 0.6f));
     const glm::vec3 expected = e * kEnvironment + (1.0f - e) * transmittance * kBackground;
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(got[c], expected[c], 4e-3f * expected[c] + 1e-4f) << "channel " << c;
+}
+
+TEST(TransmissionRender, TransmissionViewIsWhatPassesThroughTheOpaqueSceneAsItLooks) {
+    // The view shows (1 − E)·wall: the final image less what the interface reflects. The backdrop
+    // is the opaque scene in the final view whatever view is rendered.
+    Scene scene = backdropScene();
+    glass(scene, 0.0f);
+    // An unlit wall behind the sphere: its colour in the final view, 0 in the transmission view.
+    ModelDesc wall;
+    wall.builtin = "plane";
+    wall.transform.rotation = glm::angleAxis(glm::radians(90.0f), glm::vec3(1.0f, 0.0f, 0.0f));
+    wall.transform.translation = {0.0f, 0.0f, -2.0f};
+    wall.transform.scale = glm::vec3(20.0f);
+    scene.models.push_back(wall);
+    MaterialOverride& paint = material0(scene, 1);
+    paint.unlit = true;
+    paint.baseColorFactor = glm::vec4(0.3f, 0.7f, 0.2f, 1.0f);
+    const Image final = render(scene);
+    const Image reflected = reflectedPart(scene, 0.0f);
+    scene.render.view = DebugView::Transmission;
+    const Image view = render(scene);
+    const glm::ivec2 c(view.width / 2, view.height / 2);
+    const glm::vec3 expected = glm::vec3(pixel(final, c.x, c.y)) - glm::vec3(pixel(reflected, c.x, c.y));
+    const glm::vec3 got(pixel(view, c.x, c.y));
+    EXPECT_GT(expected.g, 0.5f);
+    for (int ch = 0; ch < 3; ++ch) EXPECT_NEAR(got[ch], expected[ch], 4e-3f * expected[ch] + 1e-4f) << "channel " << ch;
+    // The wall itself (a corner) is its colour in the final image and transmits nothing.
+    EXPECT_NEAR(pixel(final, 1, 1).g, 0.7f, 1e-5f);
+    EXPECT_EQ(glm::vec3(pixel(view, 1, 1)), glm::vec3(0.0f));
 }
 
 TEST(TransmissionRender, FactorZeroIsTheMaterialWithoutTheExtension) {
