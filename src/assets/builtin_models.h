@@ -14,7 +14,7 @@ Primitive makeUvSphere(int segments, int rings);
 
 // `rows` × `cols` unit spheres in the XY plane, spaced 2.5 apart and centred on the origin:
 // roughness rises 0→1 along columns (left to right), metallic 0→1 along rows (bottom to top).
-Model makeSphereGrid(int rows, int cols, glm::vec3 baseColor, int segments = 64);
+Model makeSphereGrid(int rows, int cols, glm::vec3 baseColor, int segments = 32);
 
 // A 2 × 2 square in y = 0 (x, z in [−1, 1]) facing +Y, as `cells` × `cells` quads (small
 // triangles keep interpolated positions exact), one grey dielectric material "plane": a floor to
