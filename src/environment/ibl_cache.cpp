@@ -30,8 +30,9 @@ static_assert(std::endian::native == std::endian::little,
 static_assert(sizeof(ShIrradiance) == 27 * sizeof(float), "ShIrradiance must be 27 packed floats");
 
 constexpr char kMagic[6] = {'P', 'B', 'R', 'I', 'B', 'L'};
-constexpr std::uint16_t kFileVersion = 1;  // the layout below; bump on any change
+constexpr std::uint16_t kFileVersion = 2;  // the layout below; bump on any change
 constexpr int kMaxFaceSize = 1 << 15;
+constexpr int kMaxTableSize = 1 << 12;
 constexpr std::uint32_t kMaxKeyLength = 256;
 constexpr std::uint64_t kChecksumSeed = 0;
 
@@ -50,6 +51,10 @@ bool validCubeShape(int size, int mipCount) {
     if (size == 0) return mipCount == 0;
     return size > 0 && size <= kMaxFaceSize && mipCount >= 1 && mipCount <= fullMipCount(size);
 }
+
+std::uint64_t tableFloats(int size) { return std::uint64_t(size) * std::uint64_t(size) * 4; }
+
+bool validTableSize(int size) { return size >= 0 && size <= kMaxTableSize; }
 
 void checkCube(const Cubemap& cube, const char* what) {
     PBR_CHECK(validCubeShape(cube.size, cube.mipCount),
@@ -112,14 +117,14 @@ std::uint64_t entryChecksum(const std::vector<unsigned char>& header,
     return XXH64(bytes.data(), bytes.size(), kChecksumSeed);
 }
 
-constexpr std::size_t kMaxHeaderLength = 12 + kMaxKeyLength + 16 + sizeof(ShIrradiance) + 8;
+constexpr std::size_t kMaxHeaderLength = 12 + kMaxKeyLength + 20 + sizeof(ShIrradiance) + 8;
 
 // What the header says, checked against itself and the file length; `bytes` = the header as
 // stored (for the checksum).
 struct Header {
     std::vector<unsigned char> bytes;
     std::string key;
-    std::int32_t shape[4];  // radiance size, mips, prefiltered size, mips
+    std::int32_t shape[5];  // radiance size, mips, prefiltered size, mips, BRDF table size
     ShIrradiance sh;
 };
 
@@ -152,8 +157,9 @@ Header readHeader(std::istream& in, std::uint64_t fileLength) {
         throw BadEntry{"implausible cube sizes " + std::to_string(shape[0]) + "/" +
                        std::to_string(shape[1]) + ", " + std::to_string(shape[2]) + "/" +
                        std::to_string(shape[3])};
+    if (!validTableSize(shape[4])) throw BadEntry{"implausible BRDF table size " + std::to_string(shape[4])};
     const std::uint64_t expectedPayload =
-        (cubeFloats(shape[0], shape[1]) + cubeFloats(shape[2], shape[3])) * sizeof(float);
+        (cubeFloats(shape[0], shape[1]) + cubeFloats(shape[2], shape[3]) + tableFloats(shape[4])) * sizeof(float);
     if (payloadBytes != expectedPayload)
         throw BadEntry{"payload of " + std::to_string(payloadBytes) + " bytes, the sizes need " +
                        std::to_string(expectedPayload)};
@@ -195,6 +201,14 @@ IblData readEntry(const fs::path& file, const std::string& key) {
     std::vector<std::uint64_t> hashes;
     readCube(in, h.shape[0], h.shape[1], data.radiance, hashes);
     readCube(in, h.shape[2], h.shape[3], data.prefiltered, hashes);
+    if (h.shape[4] > 0) {
+        data.tableSize = h.shape[4];
+        data.table.resize(tableFloats(data.tableSize));
+        const auto bytes = std::streamsize(data.table.size() * sizeof(float));
+        in.read(reinterpret_cast<char*>(data.table.data()), bytes);
+        if (in.gcount() != bytes) throw BadEntry{"truncated while reading"};
+        hashes.push_back(levelHash(data.table));
+    }
     std::uint64_t stored = 0;
     in.read(reinterpret_cast<char*>(&stored), sizeof stored);
     if (in.gcount() != sizeof stored) throw BadEntry{"truncated while reading"};
@@ -209,13 +223,13 @@ std::vector<unsigned char> serialiseHeader(const std::string& key, const IblData
     w.put(kFileVersion);
     w.put(std::uint32_t(key.size()));
     w.put(key.data(), key.size());
-    const std::int32_t shape[4] = {data.radiance.size, data.radiance.mipCount,
-                                   data.prefiltered.size, data.prefiltered.mipCount};
+    const std::int32_t shape[5] = {data.radiance.size, data.radiance.mipCount, data.prefiltered.size,
+                                   data.prefiltered.mipCount, data.tableSize};
     w.put(shape, sizeof shape);
     w.put(&data.sh, sizeof data.sh);
     const std::uint64_t payloadBytes =
         (cubeFloats(data.radiance.size, data.radiance.mipCount) +
-         cubeFloats(data.prefiltered.size, data.prefiltered.mipCount)) *
+         cubeFloats(data.prefiltered.size, data.prefiltered.mipCount) + tableFloats(data.tableSize)) *
         sizeof(float);
     w.put(payloadBytes);
     return std::move(w.bytes);
@@ -310,10 +324,14 @@ void IblCache::store(const std::string& key, const IblData& data) const {
     checkCube(data.radiance, "IBL radiance cube");
     PBR_CHECK(data.radiance.size > 0, "IBL radiance cube is empty");
     checkCube(data.prefiltered, "IBL prefiltered cube");
+    PBR_CHECK(validTableSize(data.tableSize) && data.table.size() == tableFloats(data.tableSize),
+              "BRDF table: size " + std::to_string(data.tableSize) + ", " + std::to_string(data.table.size()) +
+                  " floats");
     const std::vector<unsigned char> header = serialiseHeader(key, data);
     std::vector<std::uint64_t> hashes;
     for (const Cubemap* cube : {&data.radiance, &data.prefiltered})
         for (const auto& level : cube->levels) hashes.push_back(levelHash(level));
+    if (data.tableSize > 0) hashes.push_back(levelHash(data.table));
     const std::uint64_t sum = entryChecksum(header, hashes);
     try {
         std::string error;
@@ -333,6 +351,8 @@ void IblCache::store(const std::string& key, const IblData& data) const {
                 for (const auto& level : cube->levels)
                     out.write(reinterpret_cast<const char*>(level.data()),
                               std::streamsize(level.size() * sizeof(float)));
+            out.write(reinterpret_cast<const char*>(data.table.data()),
+                      std::streamsize(data.table.size() * sizeof(float)));
             out.write(reinterpret_cast<const char*>(&sum), sizeof sum);
             out.close();
             if (!out) throw std::runtime_error("write failed (disk full?)");

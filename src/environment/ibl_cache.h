@@ -20,6 +20,11 @@ struct IblData {
     Cubemap radiance;     // the environment cube with its mip chain (sky, importance sampling)
     Cubemap prefiltered;  // split-sum specular: mip m = roughness level (may be empty: size 0)
     ShIrradiance sh;      // radiance SH (sh.h convention)
+    // The split-sum BRDF table (render/ibl_precompute.h): tableSize² RGBA texels, row by row;
+    // tableSize 0 = none. It does not depend on the environment, but riding along in every
+    // entry lets a cache hit skip computing it too (≈ 55 ms on lavapipe, per process).
+    int tableSize = 0;
+    std::vector<float> table;
 };
 
 // Parameters that change the result; all go into the key. Bump formatVersion or change

@@ -49,8 +49,8 @@ bool satisfies(const GpuEnvironment& env, const EnvironmentRequest& request) {
     return env.prefiltered && env.request.prefilterSamples == request.prefilterSamples;
 }
 
-GpuEnvironment prepareEnvironment(gpu::Context& ctx, IblPrecompute& precompute, const IblCache* cache,
-                                  const EnvironmentRequest& request) {
+GpuEnvironment prepareEnvironment(gpu::Context& ctx, const std::function<IblPrecompute&()>& precompute,
+                                  const IblCache* cache, const EnvironmentRequest& request) {
     GpuEnvironment env;
     env.request = request;
     env.sampler = cubeSampler(ctx);
@@ -61,7 +61,9 @@ GpuEnvironment prepareEnvironment(gpu::Context& ctx, IblPrecompute& precompute, 
                            .prefilterSamples = request.splitSum ? request.prefilterSamples : 0,
                            .prefilterLevels = request.splitSum ? prefilterLevelsFor(faceSize) : 0,
                            .formatVersion = 1,
-                           .algorithm = "box-mips+sh9/ggx-fis-fibonacci-v2-copy0-x4-levels-r2mr"};
+                           .algorithm = "box-mips+sh9/ggx-fis-fibonacci-v2-copy0-x4-levels-r2mr+table-" +
+                                        std::to_string(kBrdfLutSize) + "x" + std::to_string(kBrdfLutSamples) +
+                                        "-sheen-grid-v1"};
     const std::string key = cache ? iblCacheKey(request.desc, params) : std::string();
     if (cache) {
         if (std::optional<IblData> data = cache->load(key)) {
@@ -69,6 +71,7 @@ GpuEnvironment prepareEnvironment(gpu::Context& ctx, IblPrecompute& precompute, 
             env.sh = convolvedSh(data->sh);
             env.radiance = uploadCube(ctx, data->radiance);
             if (data->prefiltered.size > 0) env.prefiltered = uploadCube(ctx, data->prefiltered);
+            if (data->tableSize > 0) env.brdfTable = uploadBrdfTable(ctx, data->tableSize, data->table);
             env.cacheHit = true;
             return env;
         }
@@ -80,10 +83,16 @@ GpuEnvironment prepareEnvironment(gpu::Context& ctx, IblPrecompute& precompute, 
     env.sh = convolvedSh(data.sh);
     env.radiance = uploadCube(ctx, data.radiance);
     if (request.splitSum) {
-        env.prefiltered = precompute.prefilter(ctx, env.radiance, *env.sampler, request.prefilterSamples);
+        env.prefiltered = precompute().prefilter(ctx, env.radiance, *env.sampler, request.prefilterSamples);
         if (cache) data.prefiltered = readbackCube(ctx, *env.prefiltered);
     }
-    if (cache) cache->store(key, data);
+    if (cache) {
+        // Every stored entry carries the table, so that every later hit has it.
+        env.brdfTable = precompute().brdfLut(ctx);
+        data.tableSize = kBrdfLutSize;
+        data.table = readbackBrdfTable(ctx, *env.brdfTable);
+        cache->store(key, data);
+    }
     return env;
 }
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <optional>
 
 #include "gpu/resources.h"
@@ -27,6 +28,9 @@ struct GpuEnvironment {
     std::optional<gpu::Image> prefiltered;  // split-sum only
     vk::raii::Sampler sampler = nullptr;
     std::array<glm::vec4, 9> sh{};  // E(n)/π = Σ sh[i] Y_i(n), without intensity
+    // The split-sum BRDF table, when the cache entry carried one or a fresh entry was stored with
+    // it; otherwise the renderer builds it when a render needs it.
+    std::optional<gpu::Image> brdfTable;
     bool cacheHit = false;
 };
 
@@ -35,8 +39,10 @@ struct GpuEnvironment {
 int environmentFaceSize(const EnvironmentDesc& env);
 
 // Builds (or loads from `cache`, if given, and stores into it) everything `request` needs.
-GpuEnvironment prepareEnvironment(gpu::Context& ctx, IblPrecompute& precompute, const IblCache* cache,
-                                  const EnvironmentRequest& request);
+// `precompute` is called only when something must be computed on the device (its pipelines cost
+// time to build).
+GpuEnvironment prepareEnvironment(gpu::Context& ctx, const std::function<IblPrecompute&()>& precompute,
+                                  const IblCache* cache, const EnvironmentRequest& request);
 
 // Whether `env` can serve `request` without rebuilding.
 bool satisfies(const GpuEnvironment& env, const EnvironmentRequest& request);

@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "brdf_lut.comp.spv.h"
+#include "core/error.h"
 #include "core/mip_levels.h"
 #include "gpu/pipeline.h"
 #include "prefilter.comp.spv.h"
@@ -138,7 +139,8 @@ gpu::Image IblPrecompute::prefilter(gpu::Context& ctx, const gpu::Image& radianc
 gpu::Image IblPrecompute::brdfLut(gpu::Context& ctx) {
     gpu::Image lut = gpu::createImage(ctx, {.format = vk::Format::eR32G32B32A32Sfloat,
                                             .extent = {kBrdfLutSize, kBrdfLutSize},
-                                            .usage = vk::ImageUsageFlagBits::eSampled | vk::ImageUsageFlagBits::eStorage});
+                                            .usage = vk::ImageUsageFlagBits::eSampled | vk::ImageUsageFlagBits::eStorage |
+                                                     vk::ImageUsageFlagBits::eTransferSrc});
     const vk::raii::ImageView arrayView = ctx.device().createImageView(
         {.image = *lut.image, .viewType = vk::ImageViewType::e2DArray, .format = lut.format,
          .subresourceRange = {vk::ImageAspectFlagBits::eColor, 0, 1, 0, 1}});
@@ -189,6 +191,32 @@ Cubemap readbackCube(gpu::Context& ctx, const gpu::Image& cube) {
         out.levels.push_back(std::move(level));
     }
     return out;
+}
+
+std::vector<float> readbackBrdfTable(gpu::Context& ctx, const gpu::Image& table) {
+    const uint32_t size = table.extent.width;
+    std::vector<float> texels(size_t(size) * size * 4);
+    gpu::Buffer buffer = gpu::createHostBuffer(ctx, texels.size() * sizeof(float), vk::BufferUsageFlagBits::eTransferDst);
+    ctx.submitAndWait([&](const vk::raii::CommandBuffer& cmd) {
+        gpu::transition(cmd, table, vk::ImageLayout::eShaderReadOnlyOptimal, vk::ImageLayout::eTransferSrcOptimal);
+        cmd.copyImageToBuffer(*table.image, vk::ImageLayout::eTransferSrcOptimal, *buffer.buffer,
+                              vk::BufferImageCopy{.imageSubresource = {vk::ImageAspectFlagBits::eColor, 0, 0, 1},
+                                                  .imageExtent = {size, size, 1}});
+        gpu::barrierTransferToHost(cmd);
+        gpu::transition(cmd, table, vk::ImageLayout::eTransferSrcOptimal, vk::ImageLayout::eShaderReadOnlyOptimal);
+    });
+    std::memcpy(texels.data(), buffer.mapped, texels.size() * sizeof(float));
+    return texels;
+}
+
+gpu::Image uploadBrdfTable(gpu::Context& ctx, int size, std::span<const float> texels) {
+    PBR_CHECK(texels.size() == size_t(size) * size * 4, "BRDF table texel count");
+    gpu::Image image = gpu::createImage(ctx, {.format = vk::Format::eR32G32B32A32Sfloat,
+                                              .extent = {uint32_t(size), uint32_t(size)},
+                                              .usage = vk::ImageUsageFlagBits::eSampled | vk::ImageUsageFlagBits::eTransferDst});
+    const std::array levels = {std::as_bytes(texels)};
+    gpu::uploadLevels(ctx, image, levels);
+    return image;
 }
 
 gpu::Image uploadCube(gpu::Context& ctx, const Cubemap& cube) {

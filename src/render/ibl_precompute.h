@@ -2,6 +2,9 @@
 // and the BRDF integration table. The pipelines are built once per Renderer.
 #pragma once
 
+#include <span>
+#include <vector>
+
 #include "environment/cubemap.h"
 #include "gpu/resources.h"
 
@@ -48,6 +51,11 @@ private:
 
 // Copies every mip of a float RGBA cube image back to the CPU (for the disk cache).
 Cubemap readbackCube(gpu::Context& ctx, const gpu::Image& cube);
+
+// The BRDF table's texels (RGBA32F, row by row) back on the CPU, and up again (for the disk cache,
+// which keeps a copy in every entry: environment/ibl_cache.h).
+std::vector<float> readbackBrdfTable(gpu::Context& ctx, const gpu::Image& table);
+gpu::Image uploadBrdfTable(gpu::Context& ctx, int size, std::span<const float> texels);
 
 // Uploads a CPU cube (all its levels) as an RGBA32F sampled cube image.
 gpu::Image uploadCube(gpu::Context& ctx, const Cubemap& cube);

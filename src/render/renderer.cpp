@@ -221,12 +221,18 @@ void Renderer::Impl::prepareEnvironment(const LoadedScene& loaded, RenderStats& 
     if (!environment || !satisfies(*environment, request)) {
         frameSets.reset();  // points at the old environment
         environment.reset();
-        environment = pbr::prepareEnvironment(ctx, precompute(), iblCache ? &*iblCache : nullptr, request);
+        environment = pbr::prepareEnvironment(ctx, [this]() -> IblPrecompute& { return precompute(); },
+                                              iblCache ? &*iblCache : nullptr, request);
         stats.iblCache = !iblCache ? "off" : environment->cacheHit ? "hit" : "miss";
+        if (!brdfLut && environment->brdfTable) brdfLut = std::move(environment->brdfTable);
     } else {
         stats.iblCache = "reused";
     }
-    if (needsBrdfTable(loaded)) lut();  // built once per process
+    timer.stop();
+    if (needsBrdfTable(loaded) && !brdfLut) {
+        StageTimer tableTimer(stats, "brdf-table");
+        lut();  // built once per process
+    }
 }
 
 const GpuScene& Renderer::Impl::prepareScene(const LoadedScene& loaded, const Pipelines& pipes, RenderStats& stats) {

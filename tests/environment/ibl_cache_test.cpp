@@ -47,10 +47,12 @@ Cubemap noiseCube(int size, int mips, std::uint32_t seed) {
     return cube;
 }
 
-IblData sampleData(int size = 16, int prefilterSize = 8, int prefilterLevels = 4) {
+IblData sampleData(int size = 16, int prefilterSize = 8, int prefilterLevels = 4, int tableSize = 4) {
     IblData data;
     data.radiance = noiseCube(size, fullMipCount(size), 1);
     if (prefilterSize > 0) data.prefiltered = noiseCube(prefilterSize, prefilterLevels, 2);
+    data.tableSize = tableSize;
+    for (int i = 0; i < tableSize * tableSize * 4; ++i) data.table.push_back(0.25f * float(i) - 3.0f);
     for (int i = 0; i < 9; ++i) data.sh.coeffs[i] = glm::vec3(float(i), -0.5f * float(i), 1e-7f);
     return data;
 }
@@ -73,6 +75,8 @@ void expectSameData(const IblData& a, const IblData& b) {
     expectSameCube(a.radiance, b.radiance);
     expectSameCube(a.prefiltered, b.prefiltered);
     EXPECT_EQ(std::memcmp(&a.sh, &b.sh, sizeof a.sh), 0);
+    EXPECT_EQ(a.tableSize, b.tableSize);
+    EXPECT_EQ(a.table, b.table);
 }
 
 std::vector<unsigned char> readBytes(const fs::path& file) {
@@ -214,8 +218,8 @@ TEST(IblCache, FlippedPayloadByteIsRejected) {
     expectRejected([](auto& b) { b[b.size() - 9] ^= 0x01; },
                    "checksum mismatch");                                     // last payload byte
     expectRejected([](auto& b) { b.back() ^= 0x80; }, "checksum mismatch");  // the checksum itself
-    // A byte of the SH in the header (magic 6 + version 2 + length 4 + key + shape 16).
-    expectRejected([](auto& b) { b[12 + kKey.size() + 16 + 5] ^= 0x04; }, "checksum mismatch");
+    // A byte of the SH in the header (magic 6 + version 2 + length 4 + key + shape 20).
+    expectRejected([](auto& b) { b[12 + kKey.size() + 20 + 5] ^= 0x04; }, "checksum mismatch");
     // The stored key itself: reported as corrupt, not as another key.
     expectRejected([](auto& b) { b[12 + 3] ^= 0x01; }, "checksum mismatch");
 }
@@ -227,9 +231,9 @@ TEST(IblCache, WrongMagicIsRejected) {
 TEST(IblCache, WrongVersionIsRejected) {
     expectRejected(
         [](auto& b) {
-            b[6] = 2;  // the u16 file format version after the 6-byte magic
+            b[6] = 1;  // the u16 file format version after the 6-byte magic
         },
-        "file format version 2, expected 1");
+        "file format version 1, expected 2");
 }
 
 TEST(IblCache, ImplausibleSizesAreRejected) {
@@ -242,6 +246,26 @@ TEST(IblCache, ImplausibleSizesAreRejected) {
             std::memcpy(b.data() + at, &huge, 4);
         },
         "implausible cube sizes");
+}
+
+TEST(IblCache, ImplausibleTableSizeIsRejected) {
+    expectRejected(
+        [](auto& b) {
+            const std::size_t at = 12 + kKey.size() + 16;  // the fifth int32 of the shape
+            const std::int32_t huge = 1 << 20;
+            std::memcpy(b.data() + at, &huge, 4);
+        },
+        "implausible BRDF table size");
+}
+
+TEST(IblCache, EntryWithoutTableRoundTrips) {
+    test::TempFolder tmp;
+    const IblCache cache(tmp.path);
+    const IblData data = sampleData(8, 4, 3, 0);
+    cache.store(kKey, data);
+    const std::optional<IblData> loaded = cache.load(kKey);
+    ASSERT_TRUE(loaded.has_value());
+    expectSameData(data, *loaded);
 }
 
 TEST(IblCache, EntryStoredUnderAnotherKeyIsRejected) {

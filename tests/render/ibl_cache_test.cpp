@@ -17,6 +17,7 @@
 
 #include "environment/ibl_cache.h"
 #include "image/image_io.h"
+#include "render/ibl_precompute.h"
 #include "render_test_util.h"
 
 namespace {
@@ -41,6 +42,7 @@ struct Result {
     pbr::Image image;
     std::string cache;
     double ms = 0.0;
+    bool builtBrdfTable = false;  // the render computed the split-sum table (no cached copy)
 };
 
 Result renderWith(pbr::Renderer& renderer, const pbr::Scene& scene) {
@@ -51,6 +53,7 @@ Result renderWith(pbr::Renderer& renderer, const pbr::Scene& scene) {
     r.image = renderer.render(loaded, stats);
     r.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     r.cache = stats.iblCache;
+    for (const auto& [stage, ms] : stats.stageMs) r.builtBrdfTable |= stage == "brdf-table";
     return r;
 }
 
@@ -98,10 +101,12 @@ TEST_F(IblCacheRender, HitCorruptionAndDistinctEntries) {
     // The same image as without any cache.
     EXPECT_TRUE(bitIdentical(first.image, render(scene))) << "a cached-then-rendered image differs from an uncached one";
 
-    // 2. A fresh Renderer: a hit, bit-identical.
+    // 2. A fresh Renderer: a hit, bit-identical, and the BRDF table came with the entry.
     const Result second = renderFresh(dir_, scene);
     EXPECT_EQ(second.cache, "hit");
     EXPECT_TRUE(bitIdentical(first.image, second.image));
+    EXPECT_FALSE(second.builtBrdfTable) << "the hit computed the BRDF table instead of using the entry's copy";
+    EXPECT_EQ(pbr::IblCache(dir_).load(entry.stem().string())->tableSize, pbr::kBrdfLutSize);
     EXPECT_EQ(entries(dir_), afterFirst);
 
     // 3. One flipped byte in the middle of the payload: a miss, rebuilt identically, and the
