@@ -80,10 +80,11 @@ add_custom_target(pbr_build_info COMMAND ${_build_info_cmd} BYPRODUCTS ${_build_
 pbr_module(core   DEPS Threads::Threads nlohmann_json::nlohmann_json
            EXTRA_SOURCES ${CMAKE_BINARY_DIR}/generated/version.cpp ${_build_info})
 add_dependencies(pbr_core pbr_build_info)
+target_link_libraries(pbr_core PRIVATE ${CMAKE_DL_LIBS})
+target_compile_definitions(pbr_core PRIVATE PBRENDER_PLUGIN_BUILD_DIR="${CMAKE_BINARY_DIR}")
 # PNG/JPEG/EXR/HDR are read and written directly; OpenImageIO only through its dlopen'ed module
 # (src/image/oiio_plugin.h), so that the executable does not load it at start-up.
-pbr_module(image  DEPS pbr_core PNG::PNG JPEG::JPEG OpenEXR::OpenEXR ${CMAKE_DL_LIBS})
-target_compile_definitions(pbr_image PRIVATE PBRENDER_PLUGIN_BUILD_DIR="${CMAKE_BINARY_DIR}")
+pbr_module(image  DEPS pbr_core PNG::PNG JPEG::JPEG OpenEXR::OpenEXR)
 add_library(pbrender_oiio MODULE src/plugins/oiio_plugin.cpp)
 set_target_properties(pbrender_oiio PROPERTIES PREFIX "" OUTPUT_NAME pbrender-oiio
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR} CXX_VISIBILITY_PRESET hidden)
@@ -98,7 +99,14 @@ pbr_module(environment DEPS pbr_scene pbr_image PkgConfig::NETTLE)
 target_include_directories(pbr_environment PRIVATE ${XXHASH_INCLUDE_DIR})
 pbr_module(anim   DEPS pbr_scene)
 pbr_module(gpu    DEPS pbr_core Vulkan::Vulkan)
-pbr_module(occlusion DEPS pbr_scene embree)
+# Embree likewise, in pbrender-embree.so (src/occlusion/embree_plugin.h): only AO bakes load it.
+pbr_module(occlusion DEPS pbr_scene)
+add_library(pbrender_embree MODULE src/plugins/embree_plugin.cpp)
+set_target_properties(pbrender_embree PROPERTIES PREFIX "" OUTPUT_NAME pbrender-embree
+                      LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR} CXX_VISIBILITY_PRESET hidden)
+target_include_directories(pbrender_embree PRIVATE ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(pbrender_embree PRIVATE embree glm::glm pbr_warnings)
+add_dependencies(pbr_occlusion pbrender_embree)
 pbr_module(render DEPS pbr_gpu pbr_scene pbr_environment pbr_occlusion pbr_shaders)
 target_compile_definitions(pbr_scene PUBLIC
   PBRENDER_DEFAULT_ASSET_ROOT="${PBRENDER_ASSET_ROOT_NORMAL}")

@@ -22,8 +22,8 @@ add_custom_target(pbr_install_files ALL
                   DEPENDS ${_share}/pbrender.1.gz ${_share}/completion.bash ${_share}/completion.zsh)
 
 install(TARGETS pbrender RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-# OpenImageIO's module, dlopen'ed from <prefix>/lib/pbrender/ (src/image/oiio_plugin.h).
-install(TARGETS pbrender_oiio LIBRARY DESTINATION lib/pbrender)
+# The OpenImageIO and Embree modules, dlopen'ed from <prefix>/lib/pbrender/ (core/plugin_module.h).
+install(TARGETS pbrender_oiio pbrender_embree LIBRARY DESTINATION lib/pbrender)
 install(FILES ${_share}/pbrender.1.gz DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 install(FILES ${_share}/completion.bash DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
         RENAME pbrender)

@@ -1,13 +1,12 @@
 #include "occlusion/occlusion_tracer.h"
 
-#include <embree3/rtcore.h>
-
 #include <algorithm>
+#include <array>
 #include <cmath>
-#include <limits>
 #include <string>
 
 #include "core/error.h"
+#include "occlusion/embree_plugin.h"
 
 namespace pbr {
 
@@ -46,46 +45,17 @@ void occlusionBasis(const glm::vec3& n, glm::vec3& t, glm::vec3& b) {
 }  // namespace
 
 struct OcclusionTracer::Impl {
-    RTCDevice device = nullptr;
-    RTCScene scene = nullptr;
+    const embree::Plugin& embree = embree::plugin();
+    void* scene = nullptr;
     ~Impl() {
-        if (scene) rtcReleaseScene(scene);
-        if (device) rtcReleaseDevice(device);
+        if (scene) embree.releaseScene(scene);
     }
 };
 
-OcclusionTracer::OcclusionTracer(std::span<const OccluderMesh> meshes)
-    : impl_(std::make_unique<Impl>()) {
-    impl_->device = rtcNewDevice(nullptr);
-    if (!impl_->device)
-        throw RenderError("Embree: cannot create a device (error " +
-                          std::to_string(int(rtcGetDeviceError(nullptr))) + ")");
-    impl_->scene = rtcNewScene(impl_->device);
-    rtcSetSceneFlags(impl_->scene, RTC_SCENE_FLAG_ROBUST);
-    rtcSetSceneBuildQuality(impl_->scene, RTC_BUILD_QUALITY_HIGH);
-    for (const OccluderMesh& mesh : meshes) {
-        if (mesh.indices.size() < 3 || mesh.positions.empty()) continue;
-        RTCGeometry geometry = rtcNewGeometry(impl_->device, RTC_GEOMETRY_TYPE_TRIANGLE);
-        // rtcSetNewGeometryBuffer pads and aligns as Embree needs (16 bytes readable past the end).
-        auto* vertices = static_cast<float*>(
-            rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                    3 * sizeof(float), mesh.positions.size()));
-        for (size_t i = 0; i < mesh.positions.size(); ++i)
-            for (int c = 0; c < 3; ++c) vertices[3 * i + size_t(c)] = mesh.positions[i][c];
-        const size_t triangles = mesh.indices.size() / 3;
-        auto* indices = static_cast<uint32_t*>(rtcSetNewGeometryBuffer(
-            geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(uint32_t), triangles));
-        std::copy(mesh.indices.begin(), mesh.indices.begin() + std::ptrdiff_t(3 * triangles),
-                  indices);
-        rtcCommitGeometry(geometry);
-        rtcAttachGeometry(impl_->scene, geometry);
-        rtcReleaseGeometry(geometry);
-    }
-    rtcCommitScene(impl_->scene);  // parallel BVH build
-    // Checked here rather than thrown from Embree's error callback, which would unwind through C.
-    if (const RTCError error = rtcGetDeviceError(impl_->device); error != RTC_ERROR_NONE)
-        throw RenderError("Embree could not build the ambient-occlusion scene (error " +
-                          std::to_string(int(error)) + ")");
+OcclusionTracer::OcclusionTracer(std::span<const OccluderMesh> meshes) : impl_(std::make_unique<Impl>()) {
+    std::string error;
+    impl_->scene = impl_->embree.buildScene(meshes.data(), meshes.size(), error);
+    if (!impl_->scene) throw RenderError("Embree: " + error);
 }
 
 OcclusionTracer::~OcclusionTracer() = default;
@@ -108,20 +78,17 @@ float OcclusionTracer::visibility(const glm::vec3& point, const glm::vec3& norma
     const float u = occlusionUnitFloat(h), v = occlusionUnitFloat(occlusionSeedMix(h));
     glm::vec3 t, b;
     occlusionBasis(normal, t, b);
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
+    // Directions in batches, each traced by the module in one call.
+    constexpr int kBatch = 64;
+    std::array<glm::vec3, kBatch> directions;
     int open = 0;
-    for (int i = 0; i < samples; ++i) {
-        const glm::vec3 local = cosineHemisphereDirection(i, samples, u, v);
-        const glm::vec3 dir = local.x * t + local.y * b + local.z * normal;
-        RTCRay ray{};
-        ray.org_x = point.x, ray.org_y = point.y, ray.org_z = point.z;
-        ray.dir_x = dir.x, ray.dir_y = dir.y, ray.dir_z = dir.z;
-        ray.tnear = start;
-        ray.tfar = maxDistance;
-        ray.mask = std::numeric_limits<unsigned>::max();
-        rtcOccluded1(impl_->scene, &context, &ray);
-        if (ray.tfar >= 0.0f) ++open;  // Embree sets tfar to -inf on a hit
+    for (int first = 0; first < samples; first += kBatch) {
+        const int count = std::min(kBatch, samples - first);
+        for (int k = 0; k < count; ++k) {
+            const glm::vec3 local = cosineHemisphereDirection(first + k, samples, u, v);
+            directions[size_t(k)] = local.x * t + local.y * b + local.z * normal;
+        }
+        open += impl_->embree.countUnoccluded(impl_->scene, point, directions.data(), count, start, maxDistance);
     }
     return float(open) / float(samples);
 }

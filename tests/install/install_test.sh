@@ -56,6 +56,9 @@ depends="$(dpkg-deb -f "$deb" Depends)"
 [[ "$depends" == *"mesa-vulkan-drivers | vulkan-icd"* ]] || fail "no Vulkan driver declared: $depends"
 dpkg-deb -c "$deb" >"$scratch/contents.txt"
 grep -q './usr/share/man/man1/pbrender.1.gz' "$scratch/contents.txt" || fail "man page not packaged"
+for module in pbrender-oiio.so pbrender-embree.so; do
+    grep -q "./usr/lib/pbrender/$module" "$scratch/contents.txt" || fail "$module not packaged"
+done
 dpkg-deb -x "$deb" "$scratch/deb-root"
 # Every library the binary links directly comes from a package named in Depends.
 libraries="$(ldconfig -p)"
