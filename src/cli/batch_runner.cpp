@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <future>
 #include <memory>
 #include <mutex>
 
@@ -112,9 +113,15 @@ void BatchRunner::runScene(const Scene& scene, double parseMs, size_t sceneCount
     const std::vector<fs::path> patterns = outputsFor(a_, scene, sceneCount);
     logResolvedRender(scene, patterns, plan_.cacheDir, sceneOptions(a_));
 
+    // Loading needs no device, and decodes textures on all cores; creating the device and
+    // building the pipelines and the environment mostly keep one core busy. So they overlap.
+    RenderStats loadStats, prepared;
+    std::future<LoadedScene> loading = std::async(std::launch::async, [&] { return loadScene(scene, loadStats); });
     Renderer& r = renderer(setup);
-    r.checkSupported(scene.render);
-    LoadedScene loaded = loadScene(scene, setup);
+    r.prepare(scene, prepared);  // a device error or an unsupported setting is reported first
+    LoadedScene loaded = loading.get();
+    for (const RenderStats* part : {&loadStats, &prepared})
+        for (const auto& [stage, ms] : part->stageMs) setup.add(stage, ms);
     const anim::FrameEvaluator evaluator(loaded);
     const std::vector<int> frames =
         anim::selectFrames(plan_.range, evaluator.frameCount(), plan_.shard);

@@ -61,6 +61,7 @@ struct Renderer::Impl {
     std::unique_ptr<IblPrecompute> iblPrecompute;
     std::optional<gpu::Image> brdfLut;
     std::optional<GpuEnvironment> environment;  // the last one, reused while unchanged
+    std::string unreportedIblCache;  // how `environment` was built, until a frame reports it
     std::optional<FrameTargets> targets;
     std::optional<TransmissionBackdrop> backdrop;  // of the targets' extent, once a draw is transmissive
     gpu::Buffer frameUniforms;
@@ -85,7 +86,8 @@ struct Renderer::Impl {
     int warnedUnshadowed = 0;  // lights last reported as casting no shadow for want of layers
     bool releaseTexels = false;  // releaseTexelsAfterUpload
 
-    void prepareEnvironment(const LoadedScene& loaded, RenderStats& stats);
+    void prepareEnvironment(const Scene& scene, RenderStats& stats);
+    void prepareBrdfTable(const LoadedScene& loaded, RenderStats& stats);
     const GpuScene& prepareScene(const LoadedScene& loaded, const Pipelines& pipes, RenderStats& stats);
     vk::DescriptorSet frameSet(const Pipelines& pipes, const gpu::Image& lut);
     // The backdrop of transmissive draws at the targets' size, or null when no draw is transmissive.
@@ -212,10 +214,10 @@ void Renderer::checkSupported(const RenderSettings& settings) const {
                              " at once: use a smaller size or --msaa 1, or render.supersample (renders in tiles)");
 }
 
-void Renderer::Impl::prepareEnvironment(const LoadedScene& loaded, RenderStats& stats) {
+void Renderer::Impl::prepareEnvironment(const Scene& scene, RenderStats& stats) {
     StageTimer timer(stats, "environment");
-    const RenderSettings& r = loaded.scene.render;
-    const EnvironmentRequest request{.desc = loaded.scene.environment,
+    const RenderSettings& r = scene.render;
+    const EnvironmentRequest request{.desc = scene.environment,
                                      .splitSum = r.ibl == IblMode::SplitSum,
                                      .prefilterSamples = r.prefilterSamples};
     if (!environment || !satisfies(*environment, request)) {
@@ -224,15 +226,18 @@ void Renderer::Impl::prepareEnvironment(const LoadedScene& loaded, RenderStats& 
         environment = pbr::prepareEnvironment(ctx, [this]() -> IblPrecompute& { return precompute(); },
                                               iblCache ? &*iblCache : nullptr, request);
         stats.iblCache = !iblCache ? "off" : environment->cacheHit ? "hit" : "miss";
+        unreportedIblCache = stats.iblCache;
         if (!brdfLut && environment->brdfTable) brdfLut = std::move(environment->brdfTable);
     } else {
-        stats.iblCache = "reused";
+        // The first frame after Renderer::prepare reports where that environment came from.
+        stats.iblCache = unreportedIblCache.empty() ? "reused" : unreportedIblCache;
     }
-    timer.stop();
-    if (needsBrdfTable(loaded) && !brdfLut) {
-        StageTimer tableTimer(stats, "brdf-table");
-        lut();  // built once per process
-    }
+}
+
+void Renderer::Impl::prepareBrdfTable(const LoadedScene& loaded, RenderStats& stats) {
+    if (!needsBrdfTable(loaded) || brdfLut) return;
+    StageTimer timer(stats, "brdf-table");
+    lut();  // built once per process
 }
 
 const GpuScene& Renderer::Impl::prepareScene(const LoadedScene& loaded, const Pipelines& pipes, RenderStats& stats) {
@@ -420,7 +425,9 @@ Renderer::Pixels Renderer::Impl::renderFrame(const LoadedScene& loaded, std::spa
                                              RenderStats& stats, std::vector<Image>* copies) {
     const RenderSettings& r = loaded.scene.render;
     const auto samples = vk::SampleCountFlagBits(r.msaa);
-    prepareEnvironment(loaded, stats);
+    prepareEnvironment(loaded.scene, stats);
+    unreportedIblCache.clear();
+    prepareBrdfTable(loaded, stats);
     StageTimer pipelineTimer(stats, "pipelines");
     const Pipelines& pipes = pipelinesFor(samples);
     pipelineTimer.stop();
@@ -518,6 +525,15 @@ Renderer::Pixels Renderer::renderToSlot(const LoadedScene& loaded, int slot, Ren
 
 void Renderer::releaseTexelsAfterUpload(bool release) {
     impl_->releaseTexels = release;
+}
+
+void Renderer::prepare(const Scene& scene, RenderStats& stats) {
+    checkSupported(scene.render);
+    gpu::withVulkanErrorsExplained([&] {
+        impl_->prepareEnvironment(scene, stats);
+        StageTimer timer(stats, "pipelines");
+        impl_->pipelinesFor(vk::SampleCountFlagBits(scene.render.msaa));
+    });
 }
 
 Image Renderer::render(const LoadedScene& loaded, RenderStats& stats) {

@@ -30,6 +30,12 @@ public:
     // throws InputError naming the setting.
     void checkSupported(const RenderSettings& settings) const;
 
+    // Builds ahead what a render of `scene` needs whatever its models hold: its environment (IBL)
+    // and the pipelines for its MSAA. Optional (a render builds what is missing), but called
+    // while the models load on other threads it overlaps that work. Throws what checkSupported
+    // throws.
+    void prepare(const Scene& scene, RenderStats& stats);
+
     // Renders one frame of `scene` (models already loaded) into linear RGBA radiance, in the
     // scene's render.view.
     Image render(const LoadedScene& scene, RenderStats& stats);
