@@ -188,4 +188,20 @@ TEST_F(IblCacheRender, HitCorruptionAndDistinctEntries) {
                 first.ms, second.ms, corrupt.ms, truncated.ms, again.ms, double(size) / 1e6);
 }
 
+// Renderer::prepare (the batch runner calls it while the models load) builds the environment
+// ahead: the frame after it renders the same image, reports how the environment was built (not
+// "reused"), and the frame after that reports "reused".
+TEST_F(IblCacheRender, PreparedEnvironmentIsReportedByTheFirstFrame) {
+    const pbr::Scene scene = cacheScene();
+    const Result plain = renderFresh(dir_, scene);  // a miss, which stores the entry
+    pbr::Renderer renderer(pbr::GpuOptions{.validate = true}, dir_);
+    pbr::RenderStats prepared;
+    renderer.prepare(scene, prepared);
+    EXPECT_EQ(prepared.iblCache, "hit");
+    const Result first = renderWith(renderer, scene);
+    EXPECT_EQ(first.cache, "hit");
+    EXPECT_TRUE(bitIdentical(plain.image, first.image));
+    EXPECT_EQ(renderWith(renderer, scene).cache, "reused");
+}
+
 }  // namespace
