@@ -373,7 +373,7 @@ class Suite:
             sweeps = [c for c in sweeps if pattern.search(c.name)]
         if not self.have_assets():
             print(f"shared assets not found at {self.assets}: only the built-in scene is measured", file=sys.stderr)
-        if not peer and not opts.smoke:
+        if not peer and not opts.smoke and not opts.no_peer:
             print("three.js peer not installed (../shared/peers/three/README.md): pbrender only", file=sys.stderr)
         self.run_cases(cases, runs, peer)
         if sweeps:
