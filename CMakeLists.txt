@@ -77,7 +77,7 @@ execute_process(COMMAND ${_build_info_cmd})
 add_custom_target(pbr_build_info COMMAND ${_build_info_cmd} BYPRODUCTS ${_build_info} VERBATIM)
 
 # Modules, dependencies one way (see docs/architecture.md).
-pbr_module(core   DEPS Threads::Threads nlohmann_json::nlohmann_json
+pbr_module(core   DEPS Threads::Threads nlohmann_json::nlohmann_json PkgConfig::NETTLE
            EXTRA_SOURCES ${CMAKE_BINARY_DIR}/generated/version.cpp ${_build_info})
 add_dependencies(pbr_core pbr_build_info)
 target_link_libraries(pbr_core PRIVATE ${CMAKE_DL_LIBS})
@@ -94,8 +94,9 @@ add_dependencies(pbr_image pbrender_oiio)  # whatever links the image module can
 pbr_module(compare DEPS pbr_image nlohmann_json::nlohmann_json)
 pbr_module(assets DEPS pbr_image TinyGLTF::TinyGLTF draco::draco meshoptimizer::meshoptimizer assimp::assimp glm::glm
            nlohmann_json::nlohmann_json)
+target_include_directories(pbr_assets PRIVATE ${XXHASH_INCLUDE_DIR})
 pbr_module(scene  DEPS pbr_assets nlohmann_json::nlohmann_json)
-pbr_module(environment DEPS pbr_scene pbr_image PkgConfig::NETTLE)
+pbr_module(environment DEPS pbr_scene pbr_image)
 target_include_directories(pbr_environment PRIVATE ${XXHASH_INCLUDE_DIR})
 pbr_module(anim   DEPS pbr_scene)
 pbr_module(gpu    DEPS pbr_core Vulkan::Vulkan)

@@ -7,6 +7,7 @@
 
 #include <tiny_gltf.h>
 
+#include "assets/decoded_image_cache.h"
 #include "core/error.h"
 
 namespace pbr::gltf {
@@ -15,6 +16,7 @@ struct Context {
     const tinygltf::Model& doc;
     std::string file;                    // as given by the caller, prefixes every message
     std::vector<std::string>* warnings;  // Model::warnings
+    const DecodedImageCache* imageCache = nullptr;  // decoded texels kept across processes; may be null
 };
 
 // "meshes[0] \"helmet\"" style element names (the name part only when the element has one).

@@ -5,6 +5,8 @@
 #include <cstring>
 #include <limits>
 #include <utility>
+#include <optional>
+#include <span>
 #include <thread>
 
 #include "image/codecs.h"
@@ -69,6 +71,21 @@ std::pair<const uint8_t*, size_t> encodedBytes(const Context& ctx, const tinyglt
     return {data.data() + view.byteOffset, view.byteLength};
 }
 
+// Decodes one image's bytes to RGBA8: JPEG with libjpeg-turbo (image/codecs.h), everything else
+// with tinygltf's stb_image. `error` is set when it cannot be decoded.
+void decodeOne(size_t index, std::span<const uint8_t> bytes, ImageData& out, std::string& error) {
+    if (bytes.size() >= 3 && bytes[0] == 0xFF && bytes[1] == 0xD8 && bytes[2] == 0xFF) {
+        if (!codec::decodeJpegRgba8(bytes, out.width, out.height, out.rgba, error)) error = "cannot decode JPEG: " + error;
+        return;
+    }
+    tinygltf::Image decoded;
+    std::string err, warn;
+    // A null user pointer makes tinygltf's stb_image decoder expand to 4 channels.
+    if (!tinygltf::LoadImageData(&decoded, int(index), &err, &warn, 0, 0, bytes.data(), int(bytes.size()), nullptr) ||
+        !toRgba8(decoded, out))
+        error = "cannot decode image" + (err.empty() ? std::string() : ": " + err);
+}
+
 }  // namespace
 
 bool keepEncodedImage(tinygltf::Image* image, int, std::string*, std::string*, int, int,
@@ -93,18 +110,24 @@ std::vector<ImageData> decodeImages(const Context& ctx, const std::vector<int>& 
                 errors[k] = "could not be read (missing file or empty data)";
                 continue;
             }
-            // JPEG with libjpeg-turbo (image/codecs.h), everything else with tinygltf's stb_image.
-            if (size >= 3 && bytes[0] == 0xFF && bytes[1] == 0xD8 && bytes[2] == 0xFF) {
-                if (!codec::decodeJpegRgba8({bytes, size}, out[k].width, out[k].height, out[k].rgba, errors[k]))
-                    errors[k] = "cannot decode JPEG: " + errors[k];
-                continue;
+            std::string key;
+            DecodedImageCache::Lookup cached;
+            if (ctx.imageCache) {
+                key = DecodedImageCache::keyOf({bytes, size});
+                cached = ctx.imageCache->lookup(key);
+                if (cached.state == DecodedImageCache::State::Hit) {
+                    out[k].width = cached.image.width, out[k].height = cached.image.height;
+                    out[k].rgba = std::move(cached.image.rgba);
+                    continue;
+                }
             }
-            tinygltf::Image decoded;
-            std::string err, warn;
-            // A null user pointer makes tinygltf's stb_image decoder expand to 4 channels.
-            if (!tinygltf::LoadImageData(&decoded, int(index), &err, &warn, 0, 0, bytes, int(size), nullptr) ||
-                !toRgba8(decoded, out[k]))
-                errors[k] = "cannot decode image" + (err.empty() ? std::string() : ": " + err);
+            decodeOne(index, {bytes, size}, out[k], errors[k]);
+            if (ctx.imageCache && errors[k].empty() && out[k].rgba.size() >= kMinCachedImageBytes) {
+                if (cached.state == DecodedImageCache::State::Seen)
+                    ctx.imageCache->store(key, out[k]);
+                else
+                    ctx.imageCache->markSeen(key);
+            }
         }
     };
     const size_t threads =

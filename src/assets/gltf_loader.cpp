@@ -174,7 +174,9 @@ Model loadGltf(const std::filesystem::path& path, const GltfLoadOptions& options
 
     gltf::decodeMeshoptBufferViews(doc, file);
     gltf::decodeDracoPrimitives(doc, file);
-    const gltf::Context ctx{doc, file, &model.warnings};
+    std::optional<DecodedImageCache> imageCache;
+    if (!options.imageCacheDir.empty()) imageCache.emplace(options.imageCacheDir);
+    const gltf::Context ctx{doc, file, &model.warnings, imageCache ? &*imageCache : nullptr};
     gltf::convertMaterials(ctx, model);
     model.variants = gltf::readVariantNames(ctx);
     model.meshes.reserve(doc.meshes.size());

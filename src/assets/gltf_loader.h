@@ -18,6 +18,8 @@ namespace pbr {
 // the file's `scene`, else scene 0. A scene the file lacks is an InputError listing its scenes.
 struct GltfLoadOptions {
     bool allowExternalPaths = false;
+    // Where decoded images are cached across processes (assets/decoded_image_cache.h); empty: none.
+    std::filesystem::path imageCacheDir;
     std::optional<size_t> sceneIndex;
     std::string sceneName;
 };

@@ -115,8 +115,13 @@ void BatchRunner::runScene(const Scene& scene, double parseMs, size_t sceneCount
 
     // Loading needs no device, and decodes textures on all cores; creating the device and
     // building the pipelines and the environment mostly keep one core busy. So they overlap.
+    // Decoded-image entries count against the folder's size cap too; the IBL store trims only
+    // when it stores, so the folder is also trimmed before each scene loads.
+    if (!plan_.cacheDir.empty()) IblCache(plan_.cacheDir).trim(IblCache::sizeLimit());
     RenderStats loadStats, prepared;
-    std::future<LoadedScene> loading = std::async(std::launch::async, [&] { return loadScene(scene, loadStats); });
+    Scene toLoad = scene;
+    toLoad.imageCacheDir = plan_.cacheDir;  // decoded images beside the IBL entries; empty with --no-cache
+    std::future<LoadedScene> loading = std::async(std::launch::async, [&] { return loadScene(toLoad, loadStats); });
     Renderer& r = renderer(setup);
     r.prepare(scene, prepared);  // a device error or an unsupported setting is reported first
     LoadedScene loaded = loading.get();

@@ -1,7 +1,5 @@
 #include "environment/content_hash.h"
 
-#include <nettle/sha1.h>
-
 #include <bit>
 #include <cerrno>
 #include <cstdint>
@@ -10,28 +8,10 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/sha1.h"
 
 namespace pbr {
 namespace {
-
-// nettle's SHA-1 behind the few calls this file makes.
-class Sha1 {
-  public:
-    Sha1() { sha1_init(&ctx_); }
-    void append(const void* data, std::size_t n) { sha1_update(&ctx_, n, static_cast<const uint8_t*>(data)); }
-    void append(std::string_view text) { append(text.data(), text.size()); }
-    std::string hexDigest() {
-        uint8_t digest[SHA1_DIGEST_SIZE];
-        sha1_digest(&ctx_, sizeof digest, digest);
-        static const char* const kHex = "0123456789abcdef";
-        std::string hex;
-        for (uint8_t b : digest) hex += {kHex[b >> 4], kHex[b & 15]};
-        return hex;
-    }
-
-  private:
-    sha1_ctx ctx_;
-};
 
 void appendU64(Sha1& sha, std::uint64_t v) {
     unsigned char bytes[8];
@@ -65,12 +45,6 @@ void appendFile(Sha1& sha, const std::filesystem::path& file) {
 }
 
 }  // namespace
-
-std::string sha1Hex(std::string_view bytes) {
-    Sha1 sha;
-    sha.append(bytes);
-    return sha.hexDigest();
-}
 
 std::string environmentContentHash(const EnvironmentDesc& env) {
     Sha1 sha;

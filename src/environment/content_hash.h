@@ -21,7 +21,4 @@ inline constexpr int kProceduralEnvironmentVersion = 1;
 // cannot be read, and for a face list that is not six entries.
 std::string environmentContentHash(const EnvironmentDesc& env);
 
-// SHA-1 of `bytes` as 40 lowercase hex digits.
-std::string sha1Hex(std::string_view bytes);
-
 }  // namespace pbr

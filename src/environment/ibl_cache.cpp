@@ -19,6 +19,7 @@
 #include "core/error.h"
 #include "core/log.h"
 #include "core/private_files.h"
+#include "core/sha1.h"
 
 namespace fs = std::filesystem;
 

@@ -12,18 +12,23 @@ namespace fs = std::filesystem;
 namespace pbr {
 namespace {
 
-constexpr std::string_view kExtension = ".pbribl";
+// The folder holds IBL entries and decoded images (assets/decoded_image_cache.h): both are
+// listed, counted against the size cap and cleared together.
+constexpr std::string_view kExtensions[] = {".pbribl", ".pbrimg"};
 constexpr std::uintmax_t kDefaultLimit = std::uintmax_t(2) << 30;
 
-bool isEntryName(const std::string& name) {
-    return name.size() > kExtension.size() && name[0] != '.' && name.ends_with(kExtension);
+bool hasEntryExtension(const std::string& name) {
+    for (std::string_view ext : kExtensions)
+        if (name.size() > ext.size() && name.ends_with(ext)) return true;
+    return false;
 }
+
+bool isEntryName(const std::string& name) { return name[0] != '.' && hasEntryExtension(name); }
 
 // writeAtomically's ".<key>.tmp<pid>-<n>.pbribl": left behind only when a writer was killed.
 bool isAbandonedTemporary(const fs::directory_entry& e) {
     const std::string name = e.path().filename().string();
-    if (name.size() <= kExtension.size() || name[0] != '.' || !name.ends_with(kExtension) ||
-        name.find(".tmp") == std::string::npos)
+    if (name.empty() || name[0] != '.' || !hasEntryExtension(name) || name.find(".tmp") == std::string::npos)
         return false;
     std::error_code ec;
     const auto age = fs::file_time_type::clock::now() - e.last_write_time(ec);

@@ -53,6 +53,7 @@ LoadedScene loadScene(const Scene& scene, RenderStats& stats, size_t memoryCeili
         PlacedModel placed;
         placed.visible = desc.visible;
         placed.model = desc.builtin.empty() ? loadModel(desc.path, {.allowExternalPaths = scene.allowExternalPaths,
+                                                                   .imageCacheDir = scene.imageCacheDir,
                                                                    .sceneIndex = desc.gltfSceneIndex,
                                                                    .sceneName = desc.gltfSceneName})
                                             : makeBuiltinModel(desc.builtin);

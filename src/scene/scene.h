@@ -295,6 +295,9 @@ struct Scene {
     // glTF buffer/image URIs may leave their model's folder; only from the command line, never
     // from the scene file (a hostile scene must not lift the policy for its own models).
     bool allowExternalPaths = false;
+    // pbrender's cache folder for decoded glTF images (assets/decoded_image_cache.h); empty: none.
+    // Set by the render command (--cache-dir, --no-cache), never by the scene file.
+    std::filesystem::path imageCacheDir;
 };
 
 // The built-in default scene: the roughness × metallic sphere grid, studio environment, one
