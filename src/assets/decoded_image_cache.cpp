@@ -13,7 +13,6 @@
 #include <stdexcept>
 #include <vector>
 
-#include "core/atomic_file.h"
 #include "core/log.h"
 #include "core/private_files.h"
 #include "core/sha1.h"
@@ -121,17 +120,10 @@ void DecodedImageCache::store(const std::string& key, const ImageData& image) co
         if (privateFolderProblem(dir_)) return;  // the IBL cache warns about the folder
         const std::vector<unsigned char> header = imageHeader(key, std::uint32_t(image.width), std::uint32_t(image.height));
         const std::uint64_t sum = imageChecksum(header, image.rgba);
-        std::error_code ec;
-        if (fs::is_symlink(file, ec)) fs::remove(file, ec);  // replaced, never written through
-        writeAtomically(file, [&](const fs::path& temp) {
-            std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-            if (!out) throw std::runtime_error(std::strerror(errno));
-            fs::permissions(temp, fs::perms::owner_read | fs::perms::owner_write);
+        writePrivateFile(file, [&](std::ostream& out) {
             out.write(reinterpret_cast<const char*>(header.data()), std::streamsize(header.size()));
             out.write(reinterpret_cast<const char*>(image.rgba.data()), std::streamsize(image.rgba.size()));
             out.write(reinterpret_cast<const char*>(&sum), sizeof sum);
-            out.close();
-            if (!out) throw std::runtime_error("write failed (disk full?)");
         });
     } catch (const std::exception& e) {
         log::warn(file.string() + ": cannot write decoded-image cache entry (" + e.what() + "); continuing without caching");

@@ -5,7 +5,11 @@
 
 #include <cerrno>
 #include <cstring>
+#include <fstream>
+#include <stdexcept>
 #include <system_error>
+
+#include "core/atomic_file.h"
 
 namespace pbr {
 namespace {
@@ -48,6 +52,22 @@ bool createPrivateFolder(const std::filesystem::path& folder, std::string& error
         return false;
     }
     return true;
+}
+
+void writePrivateFile(const std::filesystem::path& file, const std::function<void(std::ostream&)>& write) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    if (fs::is_symlink(file, ec)) fs::remove(file, ec);
+    writeAtomically(file, [&](const fs::path& temp) {
+        std::ofstream out(temp, std::ios::binary | std::ios::trunc);
+        if (!out) throw std::runtime_error(std::strerror(errno));
+        // Owner-only whatever the umask (002 would make it group-writable, and loads refuse
+        // files others may write).
+        fs::permissions(temp, fs::perms::owner_read | fs::perms::owner_write);
+        write(out);
+        out.close();
+        if (!out) throw std::runtime_error("write failed (disk full?)");
+    });
 }
 
 }  // namespace pbr

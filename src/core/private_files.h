@@ -4,6 +4,8 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
+#include <ostream>
 #include <optional>
 #include <string>
 
@@ -21,5 +23,10 @@ std::optional<std::string> privateFileProblem(const std::filesystem::path& file)
 // Creates `folder` (and missing parents) with the new leaf readable and writable by its owner
 // only (0700). An existing folder is left as it is. Returns false with `error` set on failure.
 bool createPrivateFolder(const std::filesystem::path& folder, std::string& error);
+
+// Writes `file` atomically (core/atomic_file.h) and readable and writable by its owner only,
+// whatever the umask; a symbolic link in its place is replaced, never written through. `write`
+// fills the stream. Throws std::runtime_error when the file cannot be written (disk full ...).
+void writePrivateFile(const std::filesystem::path& file, const std::function<void(std::ostream&)>& write);
 
 }  // namespace pbr

@@ -15,7 +15,6 @@
 #include <stdexcept>
 #include <vector>
 
-#include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/log.h"
 #include "core/private_files.h"
@@ -339,14 +338,7 @@ void IblCache::store(const std::string& key, const IblData& data) const {
         if (!createPrivateFolder(dir_, error))
             throw std::runtime_error("cannot create the folder: " + error);
         if (!isPrivate()) return;
-        std::error_code ec;
-        if (fs::is_symlink(file, ec)) fs::remove(file, ec);  // replaced, never written through
-        writeAtomically(file, [&](const fs::path& temp) {
-            std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-            if (!out) throw std::runtime_error(std::strerror(errno));
-            // Owner-only whatever the umask (002 would make it group-writable, and load refuses
-            // entries others may write).
-            fs::permissions(temp, fs::perms::owner_read | fs::perms::owner_write);
+        writePrivateFile(file, [&](std::ostream& out) {
             out.write(reinterpret_cast<const char*>(header.data()), std::streamsize(header.size()));
             for (const Cubemap* cube : {&data.radiance, &data.prefiltered})
                 for (const auto& level : cube->levels)
@@ -355,8 +347,6 @@ void IblCache::store(const std::string& key, const IblData& data) const {
             out.write(reinterpret_cast<const char*>(data.table.data()),
                       std::streamsize(data.table.size() * sizeof(float)));
             out.write(reinterpret_cast<const char*>(&sum), sizeof sum);
-            out.close();
-            if (!out) throw std::runtime_error("write failed (disk full?)");
         });
     } catch (const std::exception& e) {
         log::warn(file.string() + ": cannot write IBL cache entry (" + e.what() +
