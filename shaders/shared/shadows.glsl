@@ -17,10 +17,23 @@ int shadowCubeFace(vec3 d) {
     return d.z > 0.0 ? 4 : 5;
 }
 
+// The layer's depth axis, pointing toward the light: a perspective layer stores depth along its
+// view axis (a cube face's ±X/±Y/±Z, a spot's direction), not along the ray to p.
+vec3 shadowDepthAxis(GpuLight light, bool cube, int face, vec3 l) {
+    if (cube) {
+        vec3 axis = vec3(0.0);
+        axis[face / 2] = (face % 2 == 0) ? -1.0 : 1.0;  // faces +X −X +Y −Y +Z −Z look away from the light
+        return axis;
+    }
+    return int(light.positionType.w) == kLightSpot ? -light.directionRange.xyz : l;
+}
+
 // Fraction of light `light` that reaches p (1 = lit), by percentage-closer filtering of its
 // shadow layer: a 4×4 grid of bilinear comparisons spread over `pcfRadius` texels. A tap w
 // texels from the centre (the grid's corners plus their bilinear neighbours reach
-// w = √2 (pcfRadius + 1)) sees the receiver's own tilted surface w·tan θ nearer the light; moving
+// w = √2 (pcfRadius + 1)) sees the receiver's own tilted surface w·tan θ nearer the light (θ from
+// `ng` to the direction to the light or to the layer's depth axis, whichever is larger: off a
+// perspective layer's centre the two differ by up to 45°); moving
 // the receiver along the geometric normal `ng` by w·sin θ texels of world size clears it (the
 // normal-offset bias: (pcfRadius + 1)(1.5 sin θ + 0.5) texels; the constant half covers the
 // facets of tessellated curved surfaces, whose own normals differ from the smooth `ng`, and near
@@ -34,7 +47,8 @@ float shadowVisibility(GpuLight light, vec3 p, vec3 ng, vec3 l, float pcfRadius,
     ShadowView view = shadowViews[layer];
     vec4 clip = view.viewProj * vec4(p, 1.0);
     float texel = int(view.params.x) == kShadowPerspective ? view.params.y * clip.w : view.params.y;
-    float cosTheta = clamp(dot(ng, l), 0.0, 1.0);
+    vec3 axis = shadowDepthAxis(light, cube, cube ? layer - first : 0, l);
+    float cosTheta = clamp(min(dot(ng, l), dot(ng, axis)), 0.0, 1.0);
     float sinTheta = sqrt(1.0 - cosTheta * cosTheta);
     vec3 receiver = p + ng * (texel * (1.0 + pcfRadius) * (kShadowOffsetSlope * sinTheta + kShadowOffsetConstant));
     if (cube) {  // the offset may cross into the next face

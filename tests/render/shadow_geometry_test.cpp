@@ -15,6 +15,7 @@
 // shadow inside one face, and a low point light whose shadow spreads over three faces.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 
 #include "render_test_util.h"
@@ -206,6 +207,54 @@ TEST(ShadowSwitches, AnAlphaMaskedQuadShadowsOnlyWhereItIsDrawn) {
     EXPECT_GT(inShadow, 300);
     EXPECT_GT(lit, 1000);
     EXPECT_EQ(bad, 0);
+}
+
+}  // namespace
+
+namespace {
+
+// A convex sphere never shadows its own lit side, whatever the filter width. A perspective
+// layer stores depth along its view axis, which off the layer's centre is up to 45° from the ray
+// to the light: with the normal offset worked out from the ray alone, softness 4 left visibility
+// down to 0.947 around the point lit head-on (27 of 3300 pixels here), and softness 8 down to 0.93.
+TEST(ShadowSelf, ALitConvexSurfaceIsUnshadowedAtEveryFilterWidth) {
+    for (const float softness : {1.5f, 4.0f, 8.0f, 16.0f}) {
+        pbr::Scene scene;
+        pbr::ModelDesc sphere;
+        sphere.builtin = "sphere";
+        scene.models.push_back(sphere);
+        pbr::LightDesc light;
+        light.position = {2.0f, 3.0f, 4.0f};
+        light.intensity = 2.0f;
+        light.r0 = 5.0f;
+        scene.lights.push_back(light);
+        scene.environment.kind = pbr::EnvironmentKind::Uniform;
+        scene.environment.color = glm::vec3(0.0f);
+        scene.camera.mode = pbr::CameraMode::LookAt;
+        scene.camera.position = {0.0f, 0.5f, 4.0f};
+        scene.camera.target = {0.0f, 0.0f, 0.0f};
+        scene.camera.fovDeg = 35.0f;
+        scene.render.width = 96;
+        scene.render.height = 80;
+        scene.render.msaa = 1;
+        scene.render.ibl = pbr::IblMode::Off;
+        scene.render.background = pbr::BackgroundKind::Transparent;
+        scene.render.shadowSoftness = softness;
+        scene.render.view = pbr::DebugView::Shadow;
+        const pbr::Image image = render(scene);
+        int covered = 0, dimmed = 0;
+        float lowest = 1.0f;
+        for (int y = 0; y < image.height; ++y)
+            for (int x = 0; x < image.width; ++x) {
+                const float* p = image.at(x, y);
+                if (p[3] < 0.999f) continue;
+                ++covered;
+                if (p[0] > 0.5f && p[0] < 0.999f) ++dimmed, lowest = std::min(lowest, p[0]);
+            }
+        EXPECT_GT(covered, 3000) << softness;
+        EXPECT_EQ(dimmed, 0) << "softness " << softness << ": lit-side pixels in their own shadow, lowest visibility "
+                             << lowest;
+    }
 }
 
 }  // namespace
