@@ -18,34 +18,13 @@
 namespace {
 
 pbr::Scene analyticScene(float roughness, float metallic) {
-    pbr::Scene scene;
-    pbr::ModelDesc sphere;
-    sphere.builtin = "sphere";
+    pbr::Scene scene = pbr::test::pointLitSphereScene();
     pbr::MaterialOverride mat;
     mat.index = 0;
     mat.baseColorFactor = glm::vec4(0.9f, 0.5f, 0.2f, 1.0f);
     mat.roughnessFactor = roughness;
     mat.metallicFactor = metallic;
-    sphere.materials.push_back(mat);
-    scene.models.push_back(sphere);
-    pbr::LightDesc light;
-    light.position = {2.0f, 3.0f, 4.0f};
-    light.color = {1.0f, 0.9f, 0.8f};
-    light.intensity = 2.0f;
-    light.r0 = 5.0f;
-    scene.lights.push_back(light);
-    scene.environment.kind = pbr::EnvironmentKind::Uniform;
-    scene.environment.color = glm::vec3(0.0f);
-    scene.camera.mode = pbr::CameraMode::LookAt;
-    scene.camera.position = {0.0f, 0.5f, 4.0f};
-    scene.camera.target = {0.0f, 0.0f, 0.0f};
-    scene.camera.fovDeg = 35.0f;
-    scene.render.width = 96;
-    scene.render.height = 80;
-    scene.render.msaa = 1;
-    scene.render.ibl = pbr::IblMode::Off;
-    scene.render.ambient = 0.0f;
-    scene.render.background = pbr::BackgroundKind::Transparent;
+    scene.models[0].materials.push_back(mat);
     // The CPU reference is the single-scattering BRDF at the material's roughness.
     scene.render.multipleScattering = false;
     scene.render.specularAntiAliasing = false;

@@ -68,6 +68,34 @@ inline Scene darkSphereScene(int size = 65) {
 }
 
 // Overrides material 0 of model `model` (creating the override entry on first use).
+// The finely tessellated unit sphere under one point light at (2, 3, 4), nothing else lighting
+// it (black environment, no IBL, no ambient), 96 × 80 without MSAA on a transparent background.
+inline Scene pointLitSphereScene() {
+    Scene scene;
+    ModelDesc sphere;
+    sphere.builtin = "sphere";
+    scene.models.push_back(sphere);
+    LightDesc light;
+    light.position = {2.0f, 3.0f, 4.0f};
+    light.color = {1.0f, 0.9f, 0.8f};
+    light.intensity = 2.0f;
+    light.r0 = 5.0f;
+    scene.lights.push_back(light);
+    scene.environment.kind = EnvironmentKind::Uniform;
+    scene.environment.color = glm::vec3(0.0f);
+    scene.camera.mode = CameraMode::LookAt;
+    scene.camera.position = {0.0f, 0.5f, 4.0f};
+    scene.camera.target = {0.0f, 0.0f, 0.0f};
+    scene.camera.fovDeg = 35.0f;
+    scene.render.width = 96;
+    scene.render.height = 80;
+    scene.render.msaa = 1;
+    scene.render.ibl = IblMode::Off;
+    scene.render.ambient = 0.0f;
+    scene.render.background = BackgroundKind::Transparent;
+    return scene;
+}
+
 inline MaterialOverride& material0(Scene& scene, size_t model = 0) {
     auto& list = scene.models[model].materials;
     if (list.empty()) {

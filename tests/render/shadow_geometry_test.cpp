@@ -219,26 +219,7 @@ namespace {
 // down to 0.947 around the point lit head-on (27 of 3300 pixels here), and softness 8 down to 0.93.
 TEST(ShadowSelf, ALitConvexSurfaceIsUnshadowedAtEveryFilterWidth) {
     for (const float softness : {1.5f, 4.0f, 8.0f, 16.0f}) {
-        pbr::Scene scene;
-        pbr::ModelDesc sphere;
-        sphere.builtin = "sphere";
-        scene.models.push_back(sphere);
-        pbr::LightDesc light;
-        light.position = {2.0f, 3.0f, 4.0f};
-        light.intensity = 2.0f;
-        light.r0 = 5.0f;
-        scene.lights.push_back(light);
-        scene.environment.kind = pbr::EnvironmentKind::Uniform;
-        scene.environment.color = glm::vec3(0.0f);
-        scene.camera.mode = pbr::CameraMode::LookAt;
-        scene.camera.position = {0.0f, 0.5f, 4.0f};
-        scene.camera.target = {0.0f, 0.0f, 0.0f};
-        scene.camera.fovDeg = 35.0f;
-        scene.render.width = 96;
-        scene.render.height = 80;
-        scene.render.msaa = 1;
-        scene.render.ibl = pbr::IblMode::Off;
-        scene.render.background = pbr::BackgroundKind::Transparent;
+        pbr::Scene scene = pointLitSphereScene();
         scene.render.shadowSoftness = softness;
         scene.render.view = pbr::DebugView::Shadow;
         const pbr::Image image = render(scene);
